@@ -1,0 +1,73 @@
+# Advanced Graphics, worked -- every command sets up .venv first (pinned, from requirements.txt).
+# `make book` builds the site; `make test` runs every check CI runs. `make help` lists the rest.
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+.DELETE_ON_ERROR:
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(abspath $(VENV))/bin
+PY     := $(BIN)/python
+STAMP  := $(VENV)/.installed
+
+# Everything below runs the .venv's tools; no plotting window ever opens.
+export PATH := $(BIN):$(PATH)
+export MPLBACKEND := Agg
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+NOTEBOOKS = $(shell find chapters -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
+NBVAL_FLAGS := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg -n 2 --dist loadfile
+
+.PHONY: help setup book test lint unit nbval site-build site lab execute bench clean distclean
+
+help:  ## list the commands
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 14
+
+setup: $(STAMP)  ## create .venv and install the pinned environment and the library (editable)
+
+$(STAMP): requirements.txt pyproject.toml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade "pip>=24"
+	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps --editable .
+	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
+	@touch $@
+
+book: setup  ## build the whole site into _build/html
+	$(BIN)/jupyter-book build .
+	@echo "The book is at file://$(abspath _build/html/index.html)"
+
+test: setup lint unit nbval site-build site  ## everything CI checks
+	@echo "make test: all checks passed"
+
+lint: setup  ## ruff: lint and format check (library, tests, notebooks)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+unit: setup  ## the library's unit and property tests, and the notebooks' bookkeeping
+	$(BIN)/pytest -m "not site"
+
+nbval: setup  ## re-execute every notebook and compare with its stored outputs
+	$(BIN)/pytest $(NBVAL_FLAGS) chapters
+
+site-build: setup  ## build the site with every warning an error
+	$(BIN)/jupyter-book build -W -n --keep-going .
+
+site: setup  ## open every built page in headless Chromium (needs site-build)
+	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs
+
+lab: setup  ## JupyterLab on the chapters
+	$(BIN)/jupyter lab chapters
+
+execute: setup  ## re-execute every notebook in place (then commit the outputs)
+	@for nb in $(NOTEBOOKS); do echo "executing $$nb"; $(BIN)/jupyter execute --inplace "$$nb" || exit 1; done
+
+bench: setup  ## the performance benchmarks (speed targets live here, not in tests)
+	@shopt -s nullglob; for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) "$$b" || exit 1; done
+
+clean:  ## remove the built site and caches (keeps .venv)
+	rm -rf _build .pytest_cache .hypothesis .ruff_cache benchmarks/_build
+	find . -name __pycache__ -not -path './.venv/*' -prune -exec rm -rf {} +
+
+distclean: clean  ## also remove .venv
+	rm -rf $(VENV)

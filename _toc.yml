@@ -1,0 +1,11 @@
+# Table of contents: https://jupyterbook.org/en/stable/structure/toc.html
+format: jb-book
+root: chapters/intro
+parts:
+  - caption: Getting started
+    numbered: true
+    chapters:
+      - file: chapters/pipeline
+  - caption: Back matter
+    chapters:
+      - file: chapters/references

@@ -1,0 +1,236 @@
+"""The book's one figure style.
+
+Every figure in the book is drawn through this module, so that a control polygon,
+a curve, a knot or a ray looks the same on every page.
+
+Usage in a notebook::
+
+    from advgraphics import plotting
+    fig, ax = plotting.figure()
+    plotting.control_polygon(ax, points)
+    ax.plot(*curve.T, **plotting.CURVE)
+
+Captions and alt text
+---------------------
+Jupyter Book (myst-nb) takes a figure's caption, its alt text and its label from
+the *metadata of the code cell* that draws it::
+
+    "metadata": {"mystnb": {"figure": {"caption": "...", "name": "fig-..."},
+                            "image": {"alt": "..."}}}
+
+:func:`cell_metadata` builds that dictionary, so a notebook generator or a
+lecturer editing the JSON writes it the same way every time; the test suite
+checks that every figure output in ``chapters/`` carries both a caption and alt
+text.
+
+Light and dark mode
+-------------------
+Figures are saved with an opaque off-white background and mid-tone colours, so
+they stay readable when the site's theme is switched to dark.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+
+__all__ = [
+    "COLORS",
+    "CONTROL_POINTS",
+    "CONTROL_POLYGON",
+    "CURVE",
+    "KNOTS",
+    "RAY",
+    "cell_metadata",
+    "control_polygon",
+    "figure",
+    "knot_marks",
+    "use_book_style",
+]
+
+#: Colour roles, shared by every chapter (colour-blind safe: Okabe & Ito palette).
+COLORS: dict[str, str] = {
+    "curve": "#0072B2",  # blue: the curve or surface being studied
+    "control": "#7f7f7f",  # grey: control polygon and control points
+    "knot": "#D55E00",  # vermillion: knots and parameter marks
+    "ray": "#CC79A7",  # purple: rays
+    "hit": "#009E73",  # green: accepted intersections
+    "reject": "#E69F00",  # orange: rejected candidates
+    "accent": "#56B4E9",  # sky blue: secondary curves, earlier levels
+    "text": "#222222",
+    "background": "#fcfcfc",
+}
+
+#: Keyword arguments for ``ax.plot`` by role.
+CURVE: dict[str, Any] = {"color": COLORS["curve"], "linewidth": 2.2, "zorder": 3}
+CONTROL_POLYGON: dict[str, Any] = {
+    "color": COLORS["control"],
+    "linewidth": 1.0,
+    "linestyle": "--",
+    "zorder": 2,
+}
+CONTROL_POINTS: dict[str, Any] = {
+    "color": COLORS["control"],
+    "marker": "o",
+    "markersize": 6,
+    "markerfacecolor": "white",
+    "linestyle": "none",
+    "zorder": 4,
+}
+KNOTS: dict[str, Any] = {
+    "color": COLORS["knot"],
+    "marker": "|",
+    "markersize": 12,
+    "markeredgewidth": 2,
+    "linestyle": "none",
+    "zorder": 5,
+}
+RAY: dict[str, Any] = {"color": COLORS["ray"], "linewidth": 1.6, "zorder": 4}
+
+#: Figure sizes in inches (the book's text column is about 7 inches wide).
+SIZES: dict[str, tuple[float, float]] = {
+    "small": (4.5, 3.2),
+    "wide": (7.0, 3.2),
+    "square": (4.5, 4.5),
+    "tall": (7.0, 5.0),
+}
+
+_STYLE: dict[str, Any] = {
+    "figure.facecolor": COLORS["background"],
+    "axes.facecolor": COLORS["background"],
+    "savefig.facecolor": COLORS["background"],
+    "figure.dpi": 100,
+    "savefig.dpi": 100,
+    "font.size": 10,
+    "axes.titlesize": 11,
+    "axes.labelsize": 10,
+    "axes.edgecolor": "#555555",
+    "axes.labelcolor": COLORS["text"],
+    "axes.grid": True,
+    "grid.color": "#dddddd",
+    "grid.linewidth": 0.6,
+    "xtick.color": "#444444",
+    "ytick.color": "#444444",
+    "text.color": COLORS["text"],
+    "legend.frameon": False,
+    "axes.prop_cycle": mpl.cycler(
+        color=[COLORS[k] for k in ("curve", "knot", "hit", "ray", "reject", "accent")]
+    ),
+    "animation.html": "jshtml",
+    "animation.embed_limit": 8.0,  # MiB; the book's animations stay well below
+}
+
+
+def use_book_style() -> None:
+    """Apply the book's matplotlib style globally (idempotent).
+
+    Importing :mod:`advgraphics.plotting` already does this; call it again after
+    ``plt.rcdefaults()`` or a style change of your own.
+    """
+    mpl.rcParams.update(_STYLE)
+
+
+def figure(
+    size: str | tuple[float, float] = "small",
+    *,
+    nrows: int = 1,
+    ncols: int = 1,
+    projection: str | None = None,
+    **kwargs: Any,
+) -> tuple[plt.Figure, Any]:
+    """Create a figure in the book's style.
+
+    Parameters
+    ----------
+    size : {"small", "wide", "square", "tall"} or (width, height)
+        A named size from :data:`SIZES` or inches.
+    nrows, ncols : int
+        Subplot grid, as in :func:`matplotlib.pyplot.subplots`.
+    projection : str, optional
+        ``"3d"`` for surface figures.
+    **kwargs
+        Passed to :func:`matplotlib.pyplot.subplots`.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    ax : Axes or ndarray of Axes
+    """
+    if isinstance(size, str):
+        if size not in SIZES:
+            raise ValueError(f"unknown figure size {size!r}; expected one of {sorted(SIZES)}")
+        figsize = SIZES[size]
+    else:
+        figsize = tuple(size)
+    subplot_kw = dict(kwargs.pop("subplot_kw", {}))
+    if projection is not None:
+        subplot_kw["projection"] = projection
+    fig, ax = plt.subplots(
+        nrows, ncols, figsize=figsize, subplot_kw=subplot_kw, layout="constrained", **kwargs
+    )
+    return fig, ax
+
+
+def control_polygon(ax: Any, points: np.typing.ArrayLike, *, label: str | None = "control polygon"):
+    """Draw control points joined by their polygon.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes (2D or 3D)
+    points : array_like, shape (n, 2) or (n, 3)
+    label : str or None
+        Legend label of the polygon.
+    """
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] not in (2, 3):
+        raise ValueError(f"control points must have shape (n, 2) or (n, 3), got {pts.shape}")
+    cols = pts.T
+    ax.plot(*cols, **CONTROL_POLYGON, label=label)
+    ax.plot(*cols, **CONTROL_POINTS)
+
+
+def knot_marks(ax: Any, positions: np.typing.ArrayLike, *, label: str | None = "knots"):
+    """Mark points of a curve (shape (m, 2)) that correspond to knots."""
+    pts = np.asarray(positions, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] != 2:
+        raise ValueError(f"knot positions must have shape (m, 2), got {pts.shape}")
+    ax.plot(pts[:, 0], pts[:, 1], **{**KNOTS, "marker": "D", "markersize": 5}, label=label)
+
+
+def cell_metadata(
+    caption: str, alt: str, name: str | None = None, extra: Mapping[str, Any] | None = None
+) -> dict[str, Any]:
+    """The code-cell metadata that gives a figure output its caption, alt text and label.
+
+    Parameters
+    ----------
+    caption : str
+        Figure caption (MyST markdown, math allowed).
+    alt : str
+        Alt text: what the figure shows, for readers who cannot see it.
+    name : str, optional
+        Label for ``{numref}`` cross-references, e.g. ``"fig-n13"``.
+    extra : mapping, optional
+        Other cell metadata to merge in (e.g. ``{"tags": ["remove-input"]}``).
+
+    Returns
+    -------
+    dict
+        ``{"mystnb": {"figure": {...}, "image": {"alt": ...}}, ...}``
+    """
+    if not caption.strip() or not alt.strip():
+        raise ValueError("a figure needs both a non-empty caption and non-empty alt text")
+    fig: dict[str, Any] = {"caption": caption}
+    if name is not None:
+        fig["name"] = name
+    meta: dict[str, Any] = {"mystnb": {"figure": fig, "image": {"alt": alt}}}
+    if extra:
+        meta.update(extra)
+    return meta
+
+
+use_book_style()

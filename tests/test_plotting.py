@@ -1,0 +1,60 @@
+"""The figure style module."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+from advgraphics import plotting
+
+
+def test_figure_sizes():
+    fig, _ax = plotting.figure("wide")
+    assert tuple(fig.get_size_inches()) == plotting.SIZES["wide"]
+    plt.close(fig)
+    fig, axes = plotting.figure((3, 2), ncols=2)
+    assert axes.shape == (2,)
+    plt.close(fig)
+
+
+def test_unknown_size_is_named():
+    with pytest.raises(ValueError, match="unknown figure size 'huge'"):
+        plotting.figure("huge")
+
+
+def test_control_polygon_draws_polygon_and_points():
+    fig, ax = plotting.figure()
+    pts = np.array([[0, 0], [1, 2], [3, 1]])
+    plotting.control_polygon(ax, pts)
+    lines = ax.get_lines()
+    assert len(lines) == 2
+    np.testing.assert_array_equal(lines[0].get_xydata(), pts)
+    plt.close(fig)
+
+
+@pytest.mark.parametrize("shape", [(3,), (3, 4), (2, 2, 2)])
+def test_control_polygon_rejects_bad_shapes(shape):
+    fig, ax = plotting.figure()
+    with pytest.raises(ValueError, match="shape"):
+        plotting.control_polygon(ax, np.zeros(shape))
+    plt.close(fig)
+
+
+def test_cell_metadata():
+    meta = plotting.cell_metadata("A caption.", "What it shows.", name="fig-x")
+    assert meta == {
+        "mystnb": {
+            "figure": {"caption": "A caption.", "name": "fig-x"},
+            "image": {"alt": "What it shows."},
+        }
+    }
+
+
+@pytest.mark.parametrize("caption, alt", [("", "alt"), ("caption", "  ")])
+def test_cell_metadata_needs_caption_and_alt(caption, alt):
+    with pytest.raises(ValueError, match="caption and non-empty alt"):
+        plotting.cell_metadata(caption, alt)
+
+
+def test_style_is_opaque_for_dark_mode():
+    plotting.use_book_style()
+    assert plt.rcParams["savefig.facecolor"] == plotting.COLORS["background"]
