@@ -1,5 +1,7 @@
 """The figure style module."""
 
+import re
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
@@ -58,3 +60,27 @@ def test_cell_metadata_needs_caption_and_alt(caption, alt):
 def test_style_is_opaque_for_dark_mode():
     plotting.use_book_style()
     assert plt.rcParams["savefig.facecolor"] == plotting.COLORS["background"]
+
+
+def test_animation_is_captioned_described_and_stable():
+    def make():
+        fig, ax = plotting.figure()
+        (line,) = ax.plot([0, 1], [0, 0])
+        return plotting.animation(
+            fig, lambda k: line.set_ydata([0, k]), frames=3, caption="A line tilts.", alt="A line."
+        ).data
+
+    first, second = make(), make()
+    assert '<img alt="A line." id=' in first
+    assert "<figcaption>A line tilts.</figcaption>" in first
+    assert first.count("new Animation(") == 1
+    # element ids do not change between runs (matplotlib's own are random)
+    assert re.findall(r'id="([^"]+)"', first) == re.findall(r'id="([^"]+)"', second)
+    assert not plt.get_fignums(), "the animated figure is closed, so it is not shown twice"
+
+
+def test_animation_needs_caption_and_alt():
+    fig, _ax = plotting.figure()
+    with pytest.raises(ValueError, match="caption and non-empty alt"):
+        plotting.animation(fig, lambda k: None, frames=2, caption="", alt="x")
+    plt.close(fig)

@@ -31,12 +31,17 @@ they stay readable when the site's theme is switched to dark.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import hashlib
+import html
+import re
+from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from IPython.display import HTML
+from matplotlib.animation import FuncAnimation
 
 __all__ = [
     "COLORS",
@@ -45,6 +50,7 @@ __all__ = [
     "CURVE",
     "KNOTS",
     "RAY",
+    "animation",
     "cell_metadata",
     "control_polygon",
     "figure",
@@ -231,6 +237,56 @@ def cell_metadata(
     if extra:
         meta.update(extra)
     return meta
+
+
+def animation(
+    fig: plt.Figure,
+    update: Callable[[Any], Any],
+    frames: Iterable[Any] | int,
+    *,
+    caption: str,
+    alt: str,
+    interval: int = 120,
+) -> HTML:
+    """An animation that plays on the static site, with no kernel.
+
+    Wraps :class:`matplotlib.animation.FuncAnimation` and its ``to_jshtml`` player in
+    a ``<figure>`` with a caption, gives the frame image alt text, and closes
+    ``fig`` so the notebook does not show its last frame a second time.
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure that ``update`` redraws.
+    update : callable
+        ``update(frame)`` changes the artists of ``fig`` for one frame.
+    frames : int or iterable
+        As for ``FuncAnimation``.
+    caption, alt : str
+        Shown under the player / read to readers who cannot see it.
+    interval : int
+        Milliseconds between frames.
+
+    Returns
+    -------
+    IPython.display.HTML
+        Display it (last expression of a cell). Its HTML holds the frames as PNG
+        data, so a notebook cell that shows it carries ``# NBVAL_IGNORE_OUTPUT``.
+    """
+    if not caption.strip() or not alt.strip():
+        raise ValueError("an animation needs both a non-empty caption and non-empty alt text")
+    anim = FuncAnimation(fig, update, frames=frames, interval=interval)
+    player = anim.to_jshtml(default_mode="loop")
+    plt.close(fig)
+    # matplotlib names the player's elements with a random uuid; a name derived from the
+    # caption keeps the page stable between builds.
+    stable = "a" + hashlib.sha1(caption.encode()).hexdigest()[:12]
+    player = re.sub(r"(_anim_\w*?|anim)([0-9a-f]{32})", lambda m: m.group(1) + stable, player)
+    player = player.replace("<img id=", f'<img alt="{html.escape(alt)}" id=', 1)
+    return HTML(
+        f'<figure class="advg-animation">{player}'
+        f"<figcaption>{html.escape(caption)}</figcaption></figure>"
+    )
 
 
 use_book_style()
