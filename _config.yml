@@ -55,6 +55,7 @@ html:
 sphinx:
   local_extensions:
     launch_buttons: _ext/
+    dedupe_scripts: _ext/
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
@@ -70,6 +71,10 @@ sphinx:
     # there instead, and the sliders work when the notebook runs live.
     nb_ipywidgets_js: {}
     bibtex_reference_style: author_year
+    # The theme's light/dark switch starts from "auto" (without it, a first visit logs
+    # "Got invalid theme mode" in the console).
+    html_context:
+      default_mode: auto
     numfig: true
     math_numfig: true
     nb_merge_streams: true
