@@ -10,9 +10,8 @@ BIN    := $(abspath $(VENV))/bin
 PY     := $(BIN)/python
 STAMP  := $(VENV)/.installed
 
-# Everything below runs the .venv's tools; no plotting window ever opens.
+# Everything below runs the .venv's tools. (No MPLBACKEND here: kernels must keep their inline backend.)
 export PATH := $(BIN):$(PATH)
-export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 NOTEBOOKS = $(shell find chapters -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
