@@ -26,9 +26,9 @@ setup: $(STAMP)  ## create .venv and install the pinned environment and the libr
 
 $(STAMP): requirements.txt pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade "pip>=24"
-	$(PY) -m pip install --quiet -r requirements.txt
-	$(PY) -m pip install --quiet --no-deps --editable .
+	$(PY) -m pip install --quiet --quiet --upgrade "pip>=24"
+	$(PY) -m pip install --quiet --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --quiet --no-deps --editable .
 	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
 	@touch $@
 
