@@ -15,9 +15,8 @@ import threading
 from pathlib import Path
 
 import pytest
+from sitepages import SITE
 
-ROOT = Path(__file__).resolve().parents[2]
-SITE = ROOT / "_build" / "html"
 REQUIRED = bool(os.environ.get("ADVG_SITE_REQUIRED"))
 
 # Chromium flags that keep it from reaching for Google's services on a closed network.
@@ -44,14 +43,6 @@ def chromium_path() -> str | None:
         os.environ.get("CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
     )
     return found if found and Path(found).exists() else None
-
-
-def site_pages() -> list[Path]:
-    """Every HTML page of the book (not theme assets or downloadable sources)."""
-    if not SITE.is_dir():
-        return []
-    skip = {"_static", "_sources", "_images", "_sphinx_design_static"}
-    return sorted(p for p in SITE.rglob("*.html") if not skip & set(p.relative_to(SITE).parts))
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):

@@ -15,8 +15,7 @@ from urllib.parse import unquote, urljoin, urlsplit
 
 import pytest
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
-
-from .conftest import SITE, site_pages
+from sitepages import SITE, site_pages
 
 pytestmark = pytest.mark.site
 
