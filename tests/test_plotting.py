@@ -77,6 +77,10 @@ def test_animation_is_captioned_described_and_stable():
     # element ids do not change between runs (matplotlib's own are random)
     assert re.findall(r'id="([^"]+)"', first) == re.findall(r'id="([^"]+)"', second)
     assert not plt.get_fignums(), "the animated figure is closed, so it is not shown twice"
+    # no outside request (matplotlib links FontAwesome from a CDN), and buttons still labelled
+    assert not re.search(r"(href|src)=\"https?://", first)
+    assert '<i class="fa' not in first
+    assert first.count("\u25b6") >= 2  # play, last frame
 
 
 def test_animation_needs_caption_and_alt():

@@ -239,6 +239,20 @@ def cell_metadata(
     return meta
 
 
+# Text for the animation player's buttons, in place of FontAwesome 4 icons.
+_BUTTON_GLYPHS = {
+    "fa-minus": "\u2212",  # slower
+    "fa-fast-backward": "|\u25c0",  # first frame
+    "fa-step-backward": "\u25c1",  # previous frame
+    "fa-play fa-flip-horizontal": "\u25c0",
+    "fa-pause": "\u275a\u275a",
+    "fa-play": "\u25b6",
+    "fa-step-forward": "\u25b7",  # next frame
+    "fa-fast-forward": "\u25b6|",  # last frame
+    "fa-plus": "+",  # faster
+}
+
+
 def animation(
     fig: plt.Figure,
     update: Callable[[Any], Any],
@@ -283,6 +297,12 @@ def animation(
     stable = "a" + hashlib.sha1(caption.encode()).hexdigest()[:12]
     player = re.sub(r"(_anim_\w*?|anim)([0-9a-f]{32})", lambda m: m.group(1) + stable, player)
     player = player.replace("<img id=", f'<img alt="{html.escape(alt)}" id=', 1)
+    # The player links FontAwesome 4 from a CDN for its button icons: the book makes no
+    # outside request, so the link goes and each button gets a plain-text glyph.
+    player = re.sub(r'<link rel="stylesheet"\s+href="https?://[^"]*"\s*/?>', "", player)
+    player = re.sub(
+        r'<i class="fa ([^"]+)"></i>', lambda m: _BUTTON_GLYPHS.get(m.group(1), "?"), player
+    )
     return HTML(
         f'<figure class="advg-animation">{player}'
         f"<figcaption>{html.escape(caption)}</figcaption></figure>"
