@@ -1,0 +1,278 @@
+"""Symbolic B-spline basis functions: the Cox–de Boor recursion in exact arithmetic.
+
+The B-spline basis functions of degree ``p`` on a knot vector ``t`` are
+(Cox 1972, de Boor 1972; The NURBS Book, eq. 2.5)::
+
+    N_{i,0}(t) = 1 if t_i <= t < t_{i+1}, else 0
+    N_{i,p}(t) = (t - t_i) / (t_{i+p} - t_i) N_{i,p-1}(t)
+               + (t_{i+p+1} - t) / (t_{i+p+1} - t_{i+1}) N_{i+1,p-1}(t)
+
+with the convention 0/0 = 0: a quotient whose denominator is zero multiplies a
+basis function that is identically zero (its span is empty), so the term is
+dropped. This is a statement about empty spans, not a tolerance: the test is
+``denominator == 0`` in exact arithmetic.
+
+On every span ``[t_j, t_{j+1})`` of non-zero width a basis function is one
+polynomial. This module computes those polynomials with exact rationals
+(:class:`fractions.Fraction`) and assembles a sympy ``Piecewise`` over the
+half-open spans. The same per-span polynomials, in floating point, are what
+:mod:`advgraphics.bspline` evaluates with Horner's rule.
+
+Notation: the lectures' N_{i,k} (1-based ``i``, order ``k``) is
+``basis_piecewise(knots, i - 1, k - 1)``; the exam's N_{1,3} on [0, 1, 2, 3] is
+``basis_piecewise([0, 1, 2, 3], 0, 2)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+import sympy as sp
+
+from advgraphics.knots import _exact, as_exact_knots, check_degree
+from advgraphics.validation import check_count
+
+__all__ = [
+    "basis_piecewise",
+    "derivative_jumps",
+    "recursion_coefficients",
+    "span_polynomials",
+]
+
+
+def _symbol(t: Any) -> sp.Symbol:
+    if t is None:
+        return sp.Symbol("t")
+    if not isinstance(t, sp.Symbol):
+        raise TypeError(f"t must be a sympy Symbol, got {t!r}")
+    return t
+
+
+def _check_index(i: Any, n_basis: int) -> int:
+    i = check_count(i, "i")
+    if i >= n_basis:
+        raise ValueError(
+            f"index i = {i} out of range: these knots and degree give {n_basis} basis "
+            f"functions, i = 0..{n_basis - 1}"
+        )
+    return i
+
+
+def _rational(x: Fraction) -> sp.Rational:
+    return sp.Rational(x.numerator, x.denominator)
+
+
+def _poly_mul_linear(c: list[Fraction], a: Fraction, b: Fraction) -> list[Fraction]:
+    """Coefficients (ascending powers of t) of ``(a t + b) * c(t)``."""
+    out = [Fraction(0)] * (len(c) + 1)
+    for k, ck in enumerate(c):
+        out[k] += b * ck
+        out[k + 1] += a * ck
+    return out
+
+
+def _span_coefficients(t: Sequence[Fraction], i: int, p: int, j: int) -> list[Fraction]:
+    """Coefficients in ``t`` of N_{i,p} restricted to the non-empty span ``[t_j, t_{j+1})``.
+
+    Runs the Cox–de Boor triangle on this one span: at degree ``d`` only
+    N_{j-d,d}, ..., N_{j,d} are non-zero there (The NURBS Book, Fig. 2.6), and of
+    those only N_{i,d}, ..., N_{i+p-d,d} feed N_{i,p}.
+    """
+    # level[r] holds N_{j-d+r, d}, r = 0..d.
+    level: list[list[Fraction]] = [[Fraction(1)]]
+    for d in range(1, p + 1):
+        new: list[list[Fraction]] = []
+        for r in range(d + 1):
+            k = j - d + r
+            acc = [Fraction(0)] * (d + 1)
+            if not i <= k <= i + p - d:  # not in N_{i,p}'s triangle (and maybe past the knots)
+                new.append(acc)
+                continue
+            if r >= 1:  # (t - t_k) / (t_{k+d} - t_k) * N_{k,d-1}
+                den = t[k + d] - t[k]
+                if den != 0:  # 0/0 = 0: N_{k,d-1} vanishes on empty support
+                    term = _poly_mul_linear(level[r - 1], 1 / den, -t[k] / den)
+                    acc = [x + y for x, y in zip(acc, term, strict=True)]
+            if r <= d - 1:  # (t_{k+d+1} - t) / (t_{k+d+1} - t_{k+1}) * N_{k+1,d-1}
+                den = t[k + d + 1] - t[k + 1]
+                if den != 0:
+                    term = _poly_mul_linear(level[r], -1 / den, t[k + d + 1] / den)
+                    acc = [x + y for x, y in zip(acc, term, strict=True)]
+            new.append(acc)
+        level = new
+    return level[i - (j - p)]
+
+
+def span_polynomials(knots: Any, i: Any, degree: Any, t: Any = None) -> list[tuple]:
+    """The polynomial pieces of N_{i,p}, one per non-empty span of its support.
+
+    Parameters
+    ----------
+    knots : sequence of int, Fraction, sympy Rational or float, length m + 1
+        Non-decreasing; repeated knots allowed (see :func:`basis_piecewise`).
+    i : int
+        0-based index, ``0 <= i < m - p``.
+    degree : int
+        Degree ``p`` (the lectures' order is ``k = p + 1``).
+    t : sympy Symbol, optional
+        The variable; default ``Symbol('t')``.
+
+    Returns
+    -------
+    list of (a, b, polynomial)
+        ``a < b`` consecutive distinct knots of ``t_i, ..., t_{i+p+1}`` (sympy
+        Rationals) and the expanded polynomial equal to N_{i,p} on ``[a, b)``.
+        Spans of zero width are left out; so is nothing else.
+    """
+    tt = as_exact_knots(knots, degree, single=True)
+    p = check_degree(degree)
+    i = _check_index(i, len(tt) - p - 1)
+    x = _symbol(t)
+    pieces = []
+    for j in range(i, i + p + 1):
+        if tt[j] < tt[j + 1]:
+            coeffs = _span_coefficients(tt, i, p, j)
+            poly = sp.Add(*(_rational(c) * x**k for k, c in enumerate(coeffs) if c != 0))
+            pieces.append((_rational(tt[j]), _rational(tt[j + 1]), poly))
+    return pieces
+
+
+def basis_piecewise(
+    knots: Any, i: Any, degree: Any, t: Any = None, *, closed_end: bool = False
+) -> sp.Piecewise:
+    """The B-spline basis function N_{i,p} as a sympy ``Piecewise``, exactly.
+
+    Computes the Cox–de Boor recursion (The NURBS Book, eq. 2.5; Cox 1972,
+    de Boor 1972) span by span in exact rational arithmetic, with 0/0 = 0.
+
+    Parameters
+    ----------
+    knots : sequence of numbers, length m + 1
+        Non-decreasing. Integers, Fractions and sympy Rationals stay exact;
+        floats are taken at their exact binary value. Any multiplicity is
+        accepted for a single function (the recursion evaluates N_{0,0} on a
+        clamped vector, say); if ``t_i = ... = t_{i+p+1}`` the result is 0.
+    i : int
+        0-based index of the basis function, ``0 <= i < m - p``.
+    degree : int
+        Degree ``p >= 0``.
+    t : sympy Symbol, optional
+        The variable, default ``Symbol('t')``.
+    closed_end : bool, default False
+        False: every span is half-open ``[t_j, t_{j+1})``, exactly the lectures'
+        definition (so N_{i,p} is 0 at the right end of its support).
+        True: the last non-empty span of the *domain* ``[t_p, t_n]`` is closed on
+        the right, the convention of :func:`advgraphics.bspline.basis` (a
+        clamped curve then ends at its last control point).
+
+    Returns
+    -------
+    sympy.Piecewise
+        ``Piecewise((q_1, (t >= a_1) & (t < b_1)), ..., (0, True))`` with the
+        expanded polynomial ``q_s`` on each non-empty span of the support, left
+        to right; the last branch is ``(0, True)``.
+
+    Raises
+    ------
+    TypeError
+        Non-integer degree or index, a knot that is not a real number, ``t`` not a
+        Symbol.
+    ValueError
+        Negative degree, decreasing knots, NaN or inf, too few knots, index out
+        of range.
+
+    Examples
+    --------
+    The exam's N_{1,3} on the knots [0, 1, 2, 3]:
+
+    >>> basis_piecewise([0, 1, 2, 3], 0, 2)
+    Piecewise((t**2/2, (t >= 0) & (t < 1)), (-t**2 + 3*t - 3/2, (t >= 1) & (t < 2)),
+    (t**2/2 - 3*t + 9/2, (t >= 2) & (t < 3)), (0, True))
+    """
+    x = _symbol(t)
+    pieces = span_polynomials(knots, i, degree, x)
+    close_at = None
+    if closed_end:
+        tt = as_exact_knots(knots, degree, single=True)
+        p = int(degree)
+        n = len(tt) - p - 1
+        if tt[p] < tt[n]:
+            close_at = _rational(tt[n])
+    branches = []
+    for a, b, poly in pieces:
+        upper = x <= b if b == close_at else x < b
+        branches.append((poly, sp.And(x >= a, upper)))
+    branches.append((sp.S.Zero, True))
+    return sp.Piecewise(*branches)
+
+
+def recursion_coefficients(knots: Any, i: Any, degree: Any, t: Any = None) -> tuple:
+    """The two factors of one Cox–de Boor step, with 0/0 = 0.
+
+    ``N_{i,p} = left * N_{i,p-1} + right * N_{i+1,p-1}`` with
+    ``left = (t - t_i) / (t_{i+p} - t_i)`` and
+    ``right = (t_{i+p+1} - t) / (t_{i+p+1} - t_{i+1})``; a factor whose
+    denominator is zero is 0 (it multiplies a basis function that is zero
+    everywhere).
+
+    Parameters
+    ----------
+    knots, i, t
+        As in :func:`basis_piecewise`.
+    degree : int
+        ``p >= 1``: the degree of the function being built.
+
+    Returns
+    -------
+    (left, right) : sympy expressions in ``t``
+    """
+    tt = as_exact_knots(knots, degree, single=True)
+    p = check_count(degree, "degree", minimum=1)
+    i = _check_index(i, len(tt) - p - 1)
+    x = _symbol(t)
+    k = [_rational(v) for v in tt]
+    den_l = k[i + p] - k[i]
+    den_r = k[i + p + 1] - k[i + 1]
+    left = (x - k[i]) / den_l if den_l != 0 else sp.S.Zero
+    right = (k[i + p + 1] - x) / den_r if den_r != 0 else sp.S.Zero
+    return left, right
+
+
+def derivative_jumps(knots: Any, i: Any, degree: Any, at: Any) -> list[sp.Rational]:
+    """Jumps of N_{i,p} and its derivatives at a parameter, exactly.
+
+    ``jumps[r] = N_{i,p}^{(r)}(at+) - N_{i,p}^{(r)}(at-)`` for ``r = 0..p``,
+    from the polynomial pieces on either side (zero outside the support). A knot
+    of multiplicity ``m`` among ``t_i, ..., t_{i+p+1}`` gives ``jumps[r] == 0``
+    for ``r <= p - m`` and ``jumps[p - m + 1] != 0``: N_{i,p} is exactly
+    C^{p-m} there (The NURBS Book, P2.5).
+
+    Parameters
+    ----------
+    knots, i, degree
+        As in :func:`basis_piecewise`.
+    at : int, Fraction, sympy Rational or float
+        Where to measure (exact).
+
+    Returns
+    -------
+    list of sympy Rational, length p + 1
+    """
+    x = sp.Symbol("x")
+    p = check_degree(degree)
+    pieces = span_polynomials(knots, i, p, x)
+    a0 = _rational(_exact(at, 0))
+    left = right = sp.S.Zero
+    for a, b, poly in pieces:
+        if a < a0 <= b:
+            left = poly
+        if a <= a0 < b:
+            right = poly
+    jumps = []
+    for r in range(p + 1):
+        jumps.append(
+            sp.Rational(sp.diff(right, x, r).subs(x, a0) - sp.diff(left, x, r).subs(x, a0))
+        )
+    return jumps

@@ -1,0 +1,408 @@
+"""advgraphics.bspline: numeric basis and curves, against scipy, exact rationals and laws."""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+import sympy as sp
+from bspline_reference import cox_de_boor_reference, knot_vectors
+from hypothesis import given
+from hypothesis import strategies as st
+from scipy.interpolate import BSpline
+
+from advgraphics.bspline import BSplineCurve, basis, basis_functions, least_squares_fit, periodic
+from advgraphics.knots import clamped_knots, uniform_knots
+from advgraphics.symbolic import basis_piecewise
+
+EX22 = [0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5]  # The NURBS Book, Ex. 2.2 (p = 2)
+
+
+def curves(max_degree=4, max_distinct=6, dim=2, clamped=None, inner_multiplicity=None):
+    """A random curve (knots with repeats, random control points) as a strategy."""
+
+    @st.composite
+    def build(draw):
+        is_clamped = draw(st.booleans()) if clamped is None else clamped
+        knots, p = draw(
+            knot_vectors(
+                max_degree=max_degree,
+                max_distinct=max_distinct,
+                clamped=is_clamped,
+                inner_multiplicity=inner_multiplicity,
+            )
+        )
+        t = np.array([float(k) for k in knots])
+        n = len(t) - p - 1
+        # too few functions for a curve, or an empty domain: add simple knots on the right
+        while n < p + 1 or not t[p] < t[n]:
+            t = np.append(t, t[-1] + 1)
+            n += 1
+        seed = draw(st.integers(0, 2**32 - 1))
+        P = np.random.default_rng(seed).normal(size=(n, dim))
+        return BSplineCurve(P, t, p)
+
+    return build()
+
+
+def samples(curve, count=97):
+    a, b = curve.domain
+    return np.linspace(a, b, count)
+
+
+def scipy_samples(curve, count=97):
+    """Samples where scipy's BSpline is a valid reference.
+
+    At the right end ``t_n`` scipy evaluates in span ``n - 1`` even when that span
+    is empty (``t_{n-1} == t_n``) and returns 0 there; the library closes the last
+    non-empty span instead (see test_right_end_where_scipy_returns_zero).
+    """
+    u = samples(curve, count)
+    t, n = curve.knots, len(curve.control_points)
+    return u[:-1] if t[n - 1] == t[n] else u
+
+
+# ---------------------------------------------------------------- basis functions
+
+
+@given(knot_vectors(max_degree=5), st.data())
+def test_basis_equals_the_exact_recursion(kp, data):
+    knots, p = kp
+    i = data.draw(st.integers(0, len(knots) - p - 2))
+    us = data.draw(st.lists(st.fractions(knots[0] - 1, knots[-1] + 1), min_size=1, max_size=5))
+    us = [*us, *set(knots)]
+    got = basis([float(k) for k in knots], i, p, [float(u) for u in us])
+    want = [float(cox_de_boor_reference(knots, i, p, u, closed_end=True)) for u in us]
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
+
+
+@given(knot_vectors(max_degree=4), st.data())
+def test_symbolic_equals_numeric_at_random_rationals(kp, data):
+    knots, p = kp
+    i = data.draw(st.integers(0, len(knots) - p - 2))
+    N = basis_piecewise(knots, i, p, closed_end=True)
+    us = data.draw(st.lists(st.fractions(knots[0] - 1, knots[-1] + 1), min_size=1, max_size=6))
+    t = sp.Symbol("t")
+    exact = [float(N.subs(t, sp.Rational(u.numerator, u.denominator))) for u in us]
+    np.testing.assert_allclose(basis(knots, i, p, [float(u) for u in us]), exact, atol=1e-12)
+
+
+@given(knot_vectors(max_degree=5, clamped=True), st.data())
+def test_basis_functions_equal_scipy_on_the_domain(kp, data):
+    knots, p = kp
+    t = np.array([float(k) for k in knots])
+    n = len(t) - p - 1
+    u = np.linspace(t[p], t[n], 41)
+    ours = basis_functions(t, p, u)
+    for i in range(n):
+        c = np.zeros(n)
+        c[i] = 1.0
+        np.testing.assert_allclose(ours[:, i], BSpline(t, c, p)(u), atol=1e-12)
+
+
+@given(knot_vectors(max_degree=5), st.data())
+def test_partition_of_unity_non_negativity_local_support(kp, data):
+    knots, p = kp
+    t = np.array([float(k) for k in knots])
+    n = len(t) - p - 1
+    u = np.array(data.draw(st.lists(st.floats(t[0] - 1, t[-1] + 1), min_size=1, max_size=20)))
+    N = basis_functions(t, p, u)
+    assert N.shape == (len(u), n)
+    assert np.all(N >= 0)
+    for i in range(n):
+        outside = (u < t[i]) | (u > t[i + p + 1])
+        assert np.all(N[outside, i] == 0)
+    if t[p] < t[n]:
+        inside = (u >= t[p]) & (u <= t[n])
+        np.testing.assert_allclose(N[inside].sum(axis=1), 1.0, rtol=1e-12)
+
+
+def test_right_end_of_a_clamped_domain_is_closed():
+    N = basis_functions([0, 0, 0, 1, 1, 1], 2, [0.0, 1.0])
+    np.testing.assert_array_equal(N, [[1, 0, 0], [0, 0, 1]])
+    # the half-open rule alone would give 0 at u = 1 (the last span [1, 1) is empty)
+    assert basis([0, 0, 0, 1, 1, 1], 2, 2, 1.0) == 1.0
+
+
+def test_exam_n13_numeric_and_scalar_shapes():
+    u = np.array([0.5, 1.5, 2.5, 3.0, -1.0])
+    np.testing.assert_allclose(basis([0, 1, 2, 3], 0, 2, u), [1 / 8, 3 / 4, 1 / 8, 0, 0])
+    assert basis([0, 1, 2, 3], 0, 2, 0.5).shape == ()
+    assert basis_functions(EX22, 2, 0.5).shape == (8,)
+
+
+@pytest.mark.parametrize(
+    "args, error, message",
+    [
+        (([0, 1, 2, 3], 1, 2, 0.5), ValueError, r"index i = 1 out of range"),
+        (([0, 1, 2, 3], 0, 1.5, 0.5), TypeError, r"degree must be an integer"),
+        (([0, 1, 2, 3], 0, -2, 0.5), ValueError, r"degree must be at least 0"),
+        (([0, 2, 1, 3], 0, 2, 0.5), ValueError, r"non-decreasing"),
+        (([0, 1, 2, 3], 0, 2, np.nan), ValueError, r"u contains NaN"),
+        (([0, 1, 2, 3], 0, 2, [[0.5]]), ValueError, r"u must be a number or 1-dimensional"),
+        (([0, np.inf, 2, 3], 0, 2, 0.5), ValueError, r"knots contains inf"),
+    ],
+)
+def test_basis_bad_input(args, error, message):
+    with pytest.raises(error, match=message):
+        basis(*args)
+
+
+def test_basis_functions_reject_multiplicity_above_p_plus_one():
+    with pytest.raises(ValueError, match=r"knot 0.0 has multiplicity 4; at most degree \+ 1 = 3"):
+        basis_functions([0, 0, 0, 0, 1, 1, 1], 2, 0.5)
+
+
+# ---------------------------------------------------------------- curves
+
+
+@given(curves(max_degree=5))
+def test_curve_equals_scipy(curve):
+    u = scipy_samples(curve)
+    ref = BSpline(curve.knots, curve.control_points, curve.degree)(u)
+    np.testing.assert_allclose(curve(u), ref, rtol=1e-9, atol=1e-9)
+
+
+def test_right_end_where_scipy_returns_zero():
+    """Knots [0, 1, 2, 2, 3], p = 1: the domain [1, 2] ends at a double knot."""
+    P = np.array([[1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+    t = [0, 1, 2, 2, 3]
+    c = BSplineCurve(P, t, 1)
+    np.testing.assert_array_equal(BSpline(np.array(t, float), P, 1)(2.0), [0.0, 0.0])
+    # the library's value is the limit from the left, P_1, as on the rest of the last span
+    np.testing.assert_array_equal(c(2.0), P[1])
+    np.testing.assert_allclose(c(2.0 - 1e-12), P[1], atol=1e-11)
+
+
+@given(curves(max_degree=4))
+def test_curve_equals_sum_of_basis_times_control_points(curve):
+    u = samples(curve, 31)
+    N = basis_functions(curve.knots, curve.degree, u)
+    np.testing.assert_allclose(curve(u), N @ curve.control_points, rtol=1e-9, atol=1e-9)
+
+
+@given(curves(max_degree=4), st.floats(0, 1))
+def test_de_boor_triangle_ends_at_the_curve_point(curve, fraction):
+    a, b = curve.domain
+    u = a + fraction * (b - a)
+    levels = curve.de_boor(u)
+    p = curve.degree
+    assert [len(level) for level in levels] == list(range(p + 1, 0, -1))
+    np.testing.assert_allclose(levels[-1][0], curve(u), rtol=1e-9, atol=1e-9)
+
+
+@given(curves(max_degree=4, clamped=True))
+def test_clamped_curve_interpolates_its_end_points(curve):
+    a, b = curve.domain
+    P = curve.control_points
+    np.testing.assert_allclose(curve(a), P[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(curve(b), P[-1], rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(curve.de_boor(b)[-1][0], P[-1])
+
+
+@given(curves(max_degree=4))
+def test_convex_hull_of_the_active_control_points(curve):
+    u = samples(curve, 53)
+    points = curve(u)
+    p = curve.degree
+    for x, point in zip(u, points, strict=True):
+        j = curve.span_index(x)
+        active = curve.control_points[j - p : j + 1]
+        assert np.all(point >= active.min(axis=0) - 1e-9)
+        assert np.all(point <= active.max(axis=0) + 1e-9)
+
+
+@given(curves(max_degree=4), st.data())
+def test_local_control(curve, data):
+    k = data.draw(st.integers(0, len(curve.control_points) - 1))
+    moved = curve.control_points.copy()
+    moved[k] += 1.0
+    other = BSplineCurve(moved, curve.knots, curve.degree)
+    u = samples(curve, 101)
+    changed = np.any(other(u) != curve(u), axis=1)
+    t, p = curve.knots, curve.degree
+    # P_k acts only where N_{k,p} can be non-zero
+    assert not np.any(changed & ((u < t[k]) | (u > t[k + p + 1])))
+
+
+@given(curves(max_degree=5, inner_multiplicity=lambda p: max(1, p)))
+def test_derivative_equals_scipy(curve):
+    if curve.degree == 0:
+        return
+    u = scipy_samples(curve)
+    d = curve.derivative()
+    assert d.degree == curve.degree - 1 and d.domain == curve.domain
+    ref = BSpline(curve.knots, curve.control_points, curve.degree).derivative()(u)
+    scale = 1 + np.abs(ref).max()
+    np.testing.assert_allclose(d(u), ref, rtol=1e-9, atol=1e-9 * scale)
+
+
+def test_derivative_by_finite_differences():
+    P = np.array([[0, 0], [1, 2], [3, 3], [4, 1], [6, 0]], dtype=float)
+    c = BSplineCurve(P, clamped_knots(5, 3), 3)
+    u = np.linspace(0.05, 0.95, 19)
+    h = 1e-6
+    fd = (c(u + h) - c(u - h)) / (2 * h)
+    np.testing.assert_allclose(c.derivative()(u), fd, rtol=1e-6, atol=1e-6)
+
+
+@given(curves(max_degree=4), st.floats(0, 1), st.integers(1, 3))
+def test_knot_insertion_leaves_the_curve_unchanged(curve, fraction, times):
+    a, b = curve.domain
+    u = a + fraction * (b - a)
+    s = int(np.sum(curve.knots == u))
+    if s + times > curve.degree:
+        with pytest.raises(ValueError, match="cannot insert"):
+            curve.insert_knot(u, times)
+        return
+    refined = curve.insert_knot(u, times)
+    assert len(refined.control_points) == len(curve.control_points) + times
+    assert np.sum(refined.knots == u) == s + times
+    x = samples(curve, 89)
+    np.testing.assert_allclose(refined(x), curve(x), rtol=1e-9, atol=1e-9)
+
+
+def test_insert_knot_at_an_existing_knot_and_an_unclamped_end():
+    c = BSplineCurve(np.arange(12.0).reshape(6, 2) ** 1.5, uniform_knots(6, 3), 3)
+    a, b = c.domain
+    x = np.linspace(a, b, 50)
+    for u in (a, 4.0, b):
+        np.testing.assert_allclose(c.insert_knot(u, 2)(x), c(x), rtol=1e-12, atol=1e-12)
+
+
+def test_periodic_quadratic_is_the_uniform_segment_form():
+    P = np.array([[0, 0], [2, 0], [3, 2], [1, 3], [-1, 1]], dtype=float)
+    c = periodic(P, 2)
+    assert c.domain == (0.0, 5.0)
+    s = np.linspace(0, 1, 11)[:, None]
+    for k in range(5):
+        # uniform quadratic segment: ((1-s)^2 P_k + (-2s^2 + 2s + 1) P_{k+1} + s^2 P_{k+2}) / 2
+        want = ((1 - s) ** 2 * P[k] + (-2 * s**2 + 2 * s + 1) * P[(k + 1) % 5]) / 2
+        want += s**2 * P[(k + 2) % 5] / 2
+        np.testing.assert_allclose(c(k + s[:, 0]), want, atol=1e-12)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3])
+def test_periodic_curve_closes_smoothly(degree):
+    P = np.random.default_rng(7).normal(size=(6, 3))
+    c = periodic(P, degree)
+    np.testing.assert_allclose(c(0.0), c(6.0), atol=1e-12)
+    if degree >= 2:
+        d = c.derivative()
+        np.testing.assert_allclose(d(0.0), d(6.0), atol=1e-12)
+
+
+def test_least_squares_fit_reproduces_a_spline_on_the_same_knots():
+    t = clamped_knots(7, 3)
+    P = np.random.default_rng(3).normal(size=(7, 2))
+    c = BSplineCurve(P, t, 3)
+    u = np.linspace(0, 1, 40)
+    fit = least_squares_fit(u, c(u), t, 3)
+    np.testing.assert_allclose(fit.control_points, P, atol=1e-10)
+
+
+def test_least_squares_fit_bad_input():
+    t = clamped_knots(7, 3)
+    with pytest.raises(ValueError, match="fix only"):
+        least_squares_fit([0.1, 0.2], [[0, 0], [1, 1]], t, 3)
+    with pytest.raises(ValueError, match="3 parameters but 2 points"):
+        least_squares_fit([0.1, 0.2, 0.3], [[0, 0], [1, 1]], t, 3)
+    with pytest.raises(ValueError, match="parameters must lie in the domain"):
+        least_squares_fit([0.1, 2.0], [[0, 0], [1, 1]], t, 3)
+
+
+def test_curve_attributes_and_scalar_call():
+    P = [[0, 0], [1, 2], [3, 2], [4, 0]]
+    c = BSplineCurve(P, clamped_knots(4, 2), 2)
+    assert c.domain == (0.0, 1.0) and c.degree == 2 and c.dim == 2
+    assert c(0.5).shape == (2,) and c([0.5]).shape == (1, 2) and c([]).shape == (0, 2)
+    assert not c.control_points.flags.writeable and not c.knots.flags.writeable
+    assert "BSplineCurve(degree=2" in repr(c)
+    np.testing.assert_array_equal(c(np.array([0.0, 1.0])), [[0, 0], [4, 0]])
+
+
+@pytest.mark.parametrize(
+    "args, error, message",
+    [
+        (
+            ([[0, 0], [1, np.nan], [2, 0]], [0, 0, 0, 1, 1, 1], 2),
+            ValueError,
+            "control_points contains NaN",
+        ),
+        (
+            ([0, 1, 2], [0, 0, 0, 1, 1, 1], 2),
+            ValueError,
+            r"control_points must have shape \(n, dim\)",
+        ),
+        (([[0, 0], [1, 1], [2, 0]], [0, 0, 0, 1, 1], 2), ValueError, "knot count inconsistent"),
+        (([[0, 0], [1, 1]], [0, 0, 0, 1, 1], 2), ValueError, "needs at least 3 control points"),
+        (([[0, 0], [1, 1], [2, 0]], [0, 0, 1, 0, 1, 1], 2), ValueError, "non-decreasing"),
+        (
+            ([[0, 0], [1, 1], [2, 0]], [0, 0, 0, 1, 1, 1], 2.0),
+            TypeError,
+            "degree must be an integer",
+        ),
+        (
+            ([[0, 0], [1, 1], [2, 0]], [0, 0, 0, 1, 1, 1], -1),
+            ValueError,
+            "degree must be at least 0",
+        ),
+        (([[0, 0], [1, 1]], [0, 1, 1, 2], 1), ValueError, r"domain \[t_p, t_n\] = \[1.0, 1.0\]"),
+        (
+            ([[0, 0], [1, 1], [2, 0], [3, 0], [4, 4]], [0, 0, 0, 0, 1, 1, 1, 1], 2),
+            ValueError,
+            "multiplicity 4",
+        ),
+    ],
+)
+def test_curve_bad_input(args, error, message):
+    with pytest.raises(error, match=message):
+        BSplineCurve(*args)
+
+
+def test_parameters_outside_the_domain_are_an_error():
+    c = BSplineCurve(np.eye(4), uniform_knots(4, 2), 2)  # domain [2, 4]
+    for bad in (1.999, 4.0001, [2.5, 5.0]):
+        with pytest.raises(ValueError, match=r"outside the domain \[2.0, 4.0\]"):
+            c(bad)
+    with pytest.raises(ValueError, match="outside the domain"):
+        c.de_boor(0.0)
+    with pytest.raises(ValueError, match="outside the domain"):
+        c.insert_knot(10.0)
+    with pytest.raises(ValueError, match="u contains inf"):
+        c(np.inf)
+
+
+def test_derivative_and_insertion_bad_input():
+    c0 = BSplineCurve([[0.0], [1.0]], [0, 1, 2], 0)
+    with pytest.raises(ValueError, match="degree-0 curve"):
+        c0.derivative()
+    jump = BSplineCurve(np.eye(5)[:, :2], [0, 0, 0, 1, 1, 1, 2, 2], 2)
+    with pytest.raises(ValueError, match=r"discontinuous at u = 1\.0"):
+        jump.derivative()
+    c = BSplineCurve(np.eye(4), clamped_knots(4, 2), 2)
+    with pytest.raises(ValueError, match="multiplicity 3 and at most degree = 2"):
+        c.insert_knot(0.0)
+    with pytest.raises(TypeError, match="times must be an integer"):
+        c.insert_knot(0.5, 1.0)
+    with pytest.raises(ValueError, match="times must be at least 1"):
+        c.insert_knot(0.5, 0)
+    with pytest.raises(ValueError, match="takes one parameter"):
+        c.insert_knot([0.2, 0.4])
+    with pytest.raises(ValueError, match="takes one parameter"):
+        c.de_boor([0.2, 0.4])
+
+
+def test_periodic_bad_input():
+    with pytest.raises(ValueError, match="needs at least 4 points"):
+        periodic(np.eye(3), 3)
+    with pytest.raises(ValueError, match="degree must be at least 1"):
+        periodic(np.eye(3), 0)
+    with pytest.raises(ValueError, match=r"control_points must have shape \(n, dim\)"):
+        periodic([1.0, 2.0, 3.0], 1)
+
+
+def test_exact_rational_knots_are_accepted_numerically():
+    knots = [Fraction(0), Fraction(1, 3), Fraction(1, 2), Fraction(1)]
+    np.testing.assert_allclose(
+        basis(knots, 0, 2, 0.4), float(cox_de_boor_reference(knots, 0, 2, 0.4))
+    )
