@@ -5,7 +5,7 @@ from fractions import Fraction
 import pytest
 import sympy as sp
 from bspline_reference import cox_de_boor_reference, knot_vectors
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy.functions.special.bsplines import bspline_basis
 
@@ -138,6 +138,7 @@ def _sympy_knots(knots):
     return tuple(sp.Rational(k.numerator, k.denominator) for k in map(Fraction, knots))
 
 
+@settings(max_examples=40)  # sympy's bspline_basis takes ~50 ms a call
 @given(knot_vectors(max_degree=4), st.data())
 def test_agrees_with_sympy_bspline_basis_away_from_knots(kp, data):
     knots, p = kp

@@ -36,6 +36,7 @@ from advgraphics.validation import check_count
 
 __all__ = [
     "basis_piecewise",
+    "curve_pieces",
     "derivative_jumps",
     "recursion_coefficients",
     "span_polynomials",
@@ -276,3 +277,71 @@ def derivative_jumps(knots: Any, i: Any, degree: Any, at: Any) -> list[sp.Ration
             sp.Rational(sp.diff(right, x, r).subs(x, a0) - sp.diff(left, x, r).subs(x, a0))
         )
     return jumps
+
+
+def curve_pieces(
+    control_points: Any, knots: Any, degree: Any, weights: Any = None, t: Any = None
+) -> list[tuple]:
+    """A (rational) B-spline curve as exact expressions, one per span of its domain.
+
+    ``C(t) = sum_i N_{i,p}(t) w_i P_i / sum_i N_{i,p}(t) w_i`` on each non-empty
+    span ``[a, b)`` of the domain ``[t_p, t_n]`` (The NURBS Book, eq. 4.1); with
+    ``weights=None`` the polynomial curve ``sum_i N_{i,p}(t) P_i``.
+
+    Parameters
+    ----------
+    control_points : sequence of sequences, shape (n, dim)
+        Entries sympified (integers, Rationals, ``sqrt(2)``, symbols all allowed).
+    knots : sequence of numbers, length n + p + 1
+        As in :func:`basis_piecewise`; multiplicities at most ``p + 1``.
+    degree : int
+    weights : sequence, length n, optional
+        Sympified; may hold symbols (e.g. to solve for the weight of a circle).
+    t : sympy Symbol, optional
+
+    Returns
+    -------
+    list of (a, b, sympy.Matrix)
+        The span and the curve's coordinates on it, shape (dim, 1), simplified
+        with ``sympy.cancel`` (rational functions) or expanded (polynomials).
+    """
+    p = check_degree(degree)
+    tt = as_exact_knots(knots, p)
+    P = sp.Matrix([[sp.sympify(x) for x in row] for row in control_points])
+    n = len(tt) - p - 1
+    if P.rows != n:
+        raise ValueError(
+            f"knot count inconsistent: {P.rows} control points of degree {p} need "
+            f"{P.rows + p + 1} knots (n + p + 1), got {len(tt)}"
+        )
+    if weights is None:
+        w = [sp.S.One] * n
+    else:
+        w = [sp.sympify(x) for x in weights]
+        if len(w) != n:
+            raise ValueError(
+                f"weight count must match the control points: {len(w)} weights, {n} points"
+            )
+        for k, wk in enumerate(w):
+            if wk.is_positive is False:
+                raise ValueError(f"weights must be > 0; weights[{k}] = {wk}")
+    x = _symbol(t)
+    by_span: dict[tuple, dict[int, sp.Expr]] = {}
+    for i in range(n):
+        for a, b, poly in span_polynomials(tt, i, p, x):
+            by_span.setdefault((a, b), {})[i] = poly
+    pieces = []
+    lo, hi = _rational(tt[p]), _rational(tt[n])
+    for (a, b), polys in sorted(by_span.items()):
+        if not (lo <= a and b <= hi):
+            continue
+        num = sp.zeros(P.cols, 1)
+        den = sp.S.Zero
+        for i, poly in polys.items():
+            num += poly * w[i] * P[i, :].T
+            den += poly * w[i]
+        if weights is None:
+            pieces.append((a, b, num.applyfunc(sp.expand)))
+        else:
+            pieces.append((a, b, (num / den).applyfunc(sp.cancel)))
+    return pieces
