@@ -406,3 +406,21 @@ def test_exact_rational_knots_are_accepted_numerically():
     np.testing.assert_allclose(
         basis(knots, 0, 2, 0.4), float(cox_de_boor_reference(knots, 0, 2, 0.4))
     )
+
+
+@given(
+    st.lists(st.floats(1e-9, 10.0), min_size=1, max_size=30),
+    st.integers(1, 4),
+    st.integers(0, 2**32 - 1),
+)
+def test_unsorted_parameters_on_uneven_knots(gaps, p, seed):
+    """The span lookup (cells + correcting steps) against scipy, clustered breakpoints."""
+    inner = np.cumsum(gaps)
+    t = np.concatenate([np.zeros(p + 1), inner[:-1], np.full(p + 1, inner[-1])])
+    n = len(t) - p - 1
+    rng = np.random.default_rng(seed)
+    P = rng.normal(size=(n, 2))
+    c = BSplineCurve(P, t, p)
+    u = np.concatenate([rng.uniform(0, inner[-1], 300), t[p : n + 1]])
+    rng.shuffle(u)
+    np.testing.assert_allclose(c(u), BSpline(t, P, p)(u), rtol=1e-8, atol=1e-8)

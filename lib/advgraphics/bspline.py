@@ -188,6 +188,49 @@ def _span_basis_coefficients(t: np.ndarray, p: int, js: np.ndarray) -> np.ndarra
     return level
 
 
+class _CellTable:
+    """Which piece ``[breaks[s], breaks[s+1])`` holds each parameter, without a binary search.
+
+    ``np.searchsorted`` on unsorted parameters costs a mispredicted branch per
+    level of its binary search. Instead the domain is cut into ``M`` equal cells;
+    a table gives the piece at each cell's left edge, and a few vectorised
+    steps move each parameter to its exact piece (usually none or one: ``M`` is
+    chosen so that a cell rarely holds a breakpoint). The steps compare with the
+    breakpoints themselves, so rounding in the cell index cannot give a wrong piece.
+    """
+
+    def __init__(self, breaks: np.ndarray):
+        self.breaks = breaks
+        self.last = len(breaks) - 2  # index of the last piece (closed on the right)
+        a, b = breaks[0], breaks[-1]
+        self.a = a
+        self.M = int(min(max(4 * (len(breaks) - 1), 16), 1 << 16))
+        with np.errstate(over="ignore"):
+            self.scale = self.M / (b - a)
+        if not np.isfinite(self.scale):  # a subnormal domain: one cell, steps do the rest
+            self.M, self.scale = 1, 0.0
+        edges = a + (b - a) * np.arange(self.M) / self.M
+        table = np.searchsorted(breaks, edges, side="right") - 1
+        self.table = np.clip(table, 0, self.last)
+
+    def locate(self, u: np.ndarray) -> np.ndarray:
+        cell = ((u - self.a) * self.scale).astype(np.intp)
+        np.clip(cell, 0, self.M - 1, out=cell)
+        s = np.take(self.table, cell)
+        breaks, last = self.breaks, self.last
+        while True:  # up: u at or beyond the next breakpoint (never past the last piece)
+            up = (u >= np.take(breaks, s + 1)) & (s < last)
+            if not up.any():
+                break
+            s += up
+        while True:  # down: only if rounding put u in the cell to the right of its own
+            down = u < np.take(breaks, s)
+            if not down.any():
+                break
+            s -= down
+        return s
+
+
 class BSplineCurve:
     """A B-spline curve ``C(u) = sum_i N_{i,p}(u) P_i`` on ``[t_p, t_n]``.
 
@@ -277,8 +320,8 @@ class BSplineCurve:
             breaks = np.append(t[js], t[len(t) - p - 1])
             # Horner reads one power at a time: store each power contiguously.
             by_power = np.ascontiguousarray(A.transpose(1, 0, 2))
-            inv_width = 1.0 / np.diff(breaks)
-            self._coefficients = (breaks, A, by_power, inv_width)
+            width = np.diff(breaks)
+            self._coefficients = (breaks, A, by_power, width, _CellTable(breaks))
         return self._coefficients[0], self._coefficients[1]
 
     def __call__(self, u: Any) -> np.ndarray:
@@ -300,12 +343,11 @@ class BSplineCurve:
         """
         uu, scalar = _parameters(u)
         self._check_domain(uu)
-        breaks, _ = self.piecewise_coefficients()
-        by_power = self._coefficients[2]
-        # Span index by search in the distinct breakpoints; u == t_n joins the last span.
-        s = np.searchsorted(breaks, uu, side="right") - 1
-        np.minimum(s, len(breaks) - 2, out=s)
-        x = ((uu - breaks[s]) * self._coefficients[3][s])[:, None]
+        self.piecewise_coefficients()
+        breaks, _, by_power, width, cells = self._coefficients
+        s = cells.locate(uu)  # the piece of each parameter; u == t_n joins the last one
+        # divide (not multiply by 1/width): a span can be narrower than 1/max_float
+        x = ((uu - breaks[s]) / width[s])[:, None]
         out = np.take(by_power[-1], s, axis=0)
         for k in range(self.degree - 1, -1, -1):
             out *= x

@@ -1,0 +1,98 @@
+"""Benchmarks of the B-spline chapter's targets (run by `make bench`).
+
+1. A cubic B-spline curve at 10^6 parameters: advgraphics.bspline.BSplineCurve
+   against scipy.interpolate.BSpline on the same curve, in the same run.
+   Target: at most 1.5x scipy's time.
+2. basis_piecewise of degree 5 on 12 knots against sympy's bspline_basis.
+   Target: at most 0.5x sympy's time. Both caches are cleared before every call
+   (sympy's bspline_basis is an lru_cache), so each call does the whole work.
+
+Times are the best of several repeats (the machine is shared).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import sympy as sp
+from scipy.interpolate import BSpline
+from sympy.core.cache import clear_cache
+from sympy.functions.special.bsplines import bspline_basis
+
+from advgraphics.bspline import BSplineCurve
+from advgraphics.knots import clamped_knots
+from advgraphics.symbolic import basis_piecewise
+
+
+def best_of(f, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def bench_curve():
+    rng = np.random.default_rng(2026)
+    n, p = 40, 3
+    knots = clamped_knots(n, p)
+    P = rng.normal(size=(n, 2))
+    ours = BSplineCurve(P, knots, p)
+    theirs = BSpline(knots, P, p)
+    results = {}
+    for label, u in [
+        ("sorted (linspace)", np.linspace(0.0, 1.0, 10**6)),
+        ("random order", rng.uniform(0.0, 1.0, 10**6)),
+    ]:
+        np.testing.assert_allclose(ours(u), theirs(u), atol=1e-12)  # same curve
+        t_ours = best_of(lambda u=u: ours(u), 7)
+        t_scipy = best_of(lambda u=u: theirs(u), 7)
+        results[label] = (t_ours, t_scipy)
+    return results
+
+
+def bench_symbolic():
+    knots = tuple(range(12))
+    x = sp.Symbol("t")
+
+    def ours():
+        clear_cache()
+        return basis_piecewise(knots, 0, 5, x)
+
+    def theirs():
+        clear_cache()
+        bspline_basis.cache_clear()
+        return bspline_basis(5, knots, 0, x)
+
+    # same function away from the knots (sympy closes its intervals)
+    a, b = ours(), theirs()
+    for v in (sp.Rational(1, 3), sp.Rational(7, 2), sp.Rational(11, 2)):
+        assert a.subs(x, v) == b.subs(x, v)
+    return best_of(ours, 5), best_of(theirs, 5)
+
+
+def main():
+    print("B-spline benchmarks (best of repeats)")
+    ok = True
+    for label, (t_ours, t_scipy) in bench_curve().items():
+        ratio = t_ours / t_scipy
+        ok &= ratio <= 1.5
+        print(
+            f"  cubic curve, 10^6 parameters, {label}: advgraphics {t_ours * 1e3:.1f} ms, "
+            f"scipy BSpline {t_scipy * 1e3:.1f} ms, ratio {ratio:.2f} (target <= 1.5)"
+        )
+    t_ours, t_sympy = bench_symbolic()
+    ratio = t_ours / t_sympy
+    ok &= ratio <= 0.5
+    print(
+        f"  basis_piecewise degree 5, 12 knots: {t_ours * 1e3:.1f} ms, sympy bspline_basis "
+        f"{t_sympy * 1e3:.1f} ms, ratio {ratio:.3f} (target <= 0.5)"
+    )
+    print("  targets met" if ok else "  TARGET MISSED")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
