@@ -6,6 +6,10 @@ parts:
     numbered: true
     chapters:
       - file: chapters/pipeline
+  - caption: B-splines and NURBS
+    numbered: true
+    chapters:
+      - file: chapters/bsplines/basis-functions
   - caption: Back matter
     chapters:
       - file: chapters/references
