@@ -10,6 +10,7 @@ parts:
     numbered: true
     chapters:
       - file: chapters/bsplines/basis-functions
+      - file: chapters/bsplines/curves
   - caption: Back matter
     chapters:
       - file: chapters/references
