@@ -11,6 +11,7 @@ parts:
     chapters:
       - file: chapters/bsplines/basis-functions
       - file: chapters/bsplines/curves
+      - file: chapters/bsplines/nurbs
   - caption: Back matter
     chapters:
       - file: chapters/references
