@@ -4,7 +4,6 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
-from bspline_reference import cox_de_boor_reference, knot_vectors
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy.functions.special.bsplines import bspline_basis
@@ -15,6 +14,8 @@ from advgraphics.symbolic import (
     recursion_coefficients,
     span_polynomials,
 )
+
+from .bspline_reference import cox_de_boor_reference, knot_vectors
 
 t = sp.Symbol("t")
 
