@@ -6,19 +6,9 @@ rational arithmetic: no span search, no per-span polynomials, no vectorisation.
 
 from __future__ import annotations
 
-import tempfile
 from fractions import Fraction
-from pathlib import Path
 
 from hypothesis import strategies as st
-from hypothesis.configuration import set_hypothesis_home_dir
-
-# Hypothesis keeps its example database and a cache of constants in a `.hypothesis`
-# folder in the working directory. At the book root that folder makes the *next*
-# pytest run (`make nbval`) fail at collection: `norecursedirs` in pyproject.toml
-# replaces pytest's default ignores, and hypothesis warns (an error here) when it
-# sees the folder. Until the shared config ignores it, keep it in the temp directory.
-set_hypothesis_home_dir(Path(tempfile.gettempdir()) / "advgraphics-hypothesis")
 
 
 def cox_de_boor_reference(knots, i, p, u, *, closed_end=False):

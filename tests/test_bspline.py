@@ -5,6 +5,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy as sp
+from bspline_reference import cox_de_boor_reference, knot_vectors
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
@@ -12,8 +13,6 @@ from scipy.interpolate import BSpline
 from advgraphics.bspline import BSplineCurve, basis, basis_functions, least_squares_fit, periodic
 from advgraphics.knots import clamped_knots, uniform_knots
 from advgraphics.symbolic import basis_piecewise
-
-from .bspline_reference import cox_de_boor_reference, knot_vectors
 
 EX22 = [0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5]  # The NURBS Book, Ex. 2.2 (p = 2)
 

@@ -11,8 +11,6 @@ from advgraphics.knots import clamped_knots
 from advgraphics.nurbs import NURBSCurve, arc, circle, rational_basis
 from advgraphics.symbolic import curve_pieces
 
-from . import bspline_reference  # noqa: F401  (keeps hypothesis storage out of the repo)
-
 U = np.linspace(0.0, 1.0, 20001)
 
 

@@ -4,6 +4,7 @@ from fractions import Fraction
 
 import pytest
 import sympy as sp
+from bspline_reference import cox_de_boor_reference, knot_vectors
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from sympy.functions.special.bsplines import bspline_basis
@@ -14,8 +15,6 @@ from advgraphics.symbolic import (
     recursion_coefficients,
     span_polynomials,
 )
-
-from .bspline_reference import cox_de_boor_reference, knot_vectors
 
 t = sp.Symbol("t")
 
