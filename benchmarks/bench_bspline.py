@@ -7,7 +7,8 @@
    Target: at most 0.5x sympy's time. Both caches are cleared before every call
    (sympy's bspline_basis is an lru_cache), so each call does the whole work.
 
-Times are the best of several repeats (the machine is shared).
+Times are the best of several repeats, the two contenders alternating (the
+machine is shared, and its load changes during a run).
 """
 
 from __future__ import annotations
@@ -25,13 +26,15 @@ from advgraphics.knots import clamped_knots
 from advgraphics.symbolic import basis_piecewise
 
 
-def best_of(f, repeats):
-    times = []
+def best_of(f, g, repeats):
+    """Best times of ``f`` and ``g``, run alternately so that load changes hit both alike."""
+    times = {f: [], g: []}
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+        for h in (f, g):
+            t0 = time.perf_counter()
+            h()
+            times[h].append(time.perf_counter() - t0)
+    return min(times[f]), min(times[g])
 
 
 def bench_curve():
@@ -47,9 +50,7 @@ def bench_curve():
         ("random order", rng.uniform(0.0, 1.0, 10**6)),
     ]:
         np.testing.assert_allclose(ours(u), theirs(u), atol=1e-12)  # same curve
-        t_ours = best_of(lambda u=u: ours(u), 7)
-        t_scipy = best_of(lambda u=u: theirs(u), 7)
-        results[label] = (t_ours, t_scipy)
+        results[label] = best_of(lambda u=u: ours(u), lambda u=u: theirs(u), 9)
     return results
 
 
@@ -70,7 +71,7 @@ def bench_symbolic():
     a, b = ours(), theirs()
     for v in (sp.Rational(1, 3), sp.Rational(7, 2), sp.Rational(11, 2)):
         assert a.subs(x, v) == b.subs(x, v)
-    return best_of(ours, 5), best_of(theirs, 5)
+    return best_of(ours, theirs, 5)
 
 
 def main():
