@@ -14,6 +14,10 @@ STAMP  := $(VENV)/.installed
 export PATH := $(BIN):$(PATH)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
+# Kernels that execute the book show a failing cell's error in one line (.ipython/); make lab
+# keeps IPython's usual tracebacks.
+book execute nbval site-build: export IPYTHONDIR := $(abspath .ipython)
+
 NOTEBOOKS = $(shell find chapters -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
 NBVAL_FLAGS := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg -n 2 --dist loadfile
 
