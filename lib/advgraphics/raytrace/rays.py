@@ -1,0 +1,136 @@
+"""Rays P(t) = E + tD, the result of intersecting them, and the checks at the boundary.
+
+Every intersector in :mod:`advgraphics.raytrace` takes ``origins`` E and ``directions`` D,
+one ray (shape (3,)) or many (shape (..., 3)), and returns a :class:`Hit`: the ray
+parameter ``t`` of the nearest valid intersection (``np.inf`` for a miss), the unit
+outward ``normal`` there and the ``part`` of the surface that was hit.
+
+Directions need not be unit length; ``t`` is always in units of the direction given,
+so the hit point is ``E + t * D``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+from typing import Any
+
+import numpy as np
+
+from advgraphics.validation import as_finite_array
+
+__all__ = ["COORDINATE_LIMIT", "Hit", "Part", "as_rays", "check_coordinate", "point_at"]
+
+#: Largest magnitude accepted for a coordinate (origins, radii, cap heights).
+#: Squares of coordinates (about 1e200) then stay far from overflow (1.8e308), so
+#: every intermediate value of the intersectors is finite.
+COORDINATE_LIMIT = 1e100
+
+
+class Part(IntEnum):
+    """Which part of a closed cylinder a ray hit (other shapes use MISS and SIDE)."""
+
+    MISS = 0
+    SIDE = 1
+    BOTTOM = 2  #: the cap z = zmin
+    TOP = 3  #: the cap z = zmax
+
+
+@dataclass(frozen=True)
+class Hit:
+    """The nearest valid intersection of each ray with a surface.
+
+    Attributes
+    ----------
+    t : float or ndarray, shape (...)
+        Ray parameter of the hit, ``t >= t_min``; ``np.inf`` where the ray misses.
+        The hit point is ``E + t * D`` with the direction as given (not normalised).
+    normal : ndarray, shape (..., 3)
+        Unit outward normal of the surface at the hit (the side facing away from the
+        solid, whichever side the ray comes from). Meaningless where the ray misses.
+    part : Part or ndarray of int8, shape (...)
+        :class:`Part` of the surface hit, ``Part.MISS`` (0) for a miss. For one ray a
+        :class:`Part` member, for many an integer array holding ``Part`` values.
+    """
+
+    t: Any
+    normal: np.ndarray
+    part: Any
+
+    @property
+    def hit(self) -> Any:
+        """``True`` where the ray hit (``t`` finite)."""
+        return np.isfinite(self.t)
+
+
+def check_coordinate(value: Any, name: str) -> float:
+    """``value`` as a finite float of magnitude at most :data:`COORDINATE_LIMIT`."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not np.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if abs(x) > COORDINATE_LIMIT:
+        raise ValueError(f"{name} must be at most {COORDINATE_LIMIT:g} in magnitude, got {x!r}")
+    return x
+
+
+def _as_vectors(value: Any, name: str) -> np.ndarray:
+    arr = as_finite_array(value, name)
+    if arr.ndim == 0 or arr.shape[-1] != 3:
+        raise ValueError(f"{name} must be 3-vectors, shape (3,) or (..., 3), got shape {arr.shape}")
+    if arr.size and np.max(np.abs(arr)) > COORDINATE_LIMIT:
+        raise ValueError(
+            f"{name} has a coordinate larger than {COORDINATE_LIMIT:g} in magnitude; "
+            "squares of such values overflow"
+        )
+    return arr
+
+
+def as_rays(origins: Any, directions: Any) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
+    """Check rays and bring them to a common shape.
+
+    Parameters
+    ----------
+    origins, directions : array_like, shape (3,) or (..., 3)
+        Ray origins E and directions D. Their leading shapes must be equal or
+        broadcast (one origin for many directions, as for a camera).
+
+    Returns
+    -------
+    E, D : ndarray, shape (n, 3)
+        Contiguous float64 copies, flattened over the leading shape.
+    shape : tuple of int
+        The common leading shape (``()`` for a single ray).
+
+    Raises
+    ------
+    ValueError
+        If a value is NaN or inf or larger than :data:`COORDINATE_LIMIT`, an array is
+        not made of 3-vectors, the shapes do not match, or a direction has length zero.
+    """
+    E = _as_vectors(origins, "origins")
+    D = _as_vectors(directions, "directions")
+    try:
+        shape = np.broadcast_shapes(E.shape[:-1], D.shape[:-1])
+    except ValueError:
+        raise ValueError(
+            f"origins of shape {E.shape} and directions of shape {D.shape} do not match"
+        ) from None
+    E = np.ascontiguousarray(np.broadcast_to(E, (*shape, 3)).reshape(-1, 3))
+    D = np.ascontiguousarray(np.broadcast_to(D, (*shape, 3)).reshape(-1, 3))
+    # Coordinates are at most 1e100, so a squared length below 1e-200 is a zero vector
+    # or one too short to normalise without underflow: both are rejected.
+    short = np.einsum("ij,ij->i", D, D) < 1e-200
+    if np.any(short):
+        k = int(np.flatnonzero(short)[0])
+        kind = "zero-length" if not np.any(D[k]) else "near zero-length (below 1e-100)"
+        raise ValueError(f"directions[{k}] = {D[k].tolist()} is a {kind} direction")
+    return E, D, shape
+
+
+def point_at(origins: Any, directions: Any, t: Any) -> np.ndarray:
+    """The points P(t) = E + tD, shape (..., 3); ``t`` must be finite (hits only)."""
+    t = as_finite_array(t, "t")
+    return np.asarray(origins, dtype=float) + t[..., None] * np.asarray(directions, dtype=float)
