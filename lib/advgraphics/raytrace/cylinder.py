@@ -32,14 +32,14 @@ from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_rays, chec
 __all__ = [
     "CHUNK",
     "check_cylinder",
-    "cylinder_intervals",
+    "cylinder_hits_unit",
     "intersect_cylinder",
     "intersect_cylinder_five_step",
 ]
 
 #: Rays processed per numpy pass: small enough that the temporaries stay in the CPU
 #: cache, large enough that numpy's per-call overhead is negligible.
-CHUNK = 4096
+CHUNK = 8192
 
 # A cap plane is computed only when it is nearer than this along a unit direction;
 # beyond it the plane counts as "at infinity" (±inf). Coordinates are at most 1e100,
@@ -72,113 +72,154 @@ def check_cylinder(radius: Any, zmin: Any, zmax: Any, t_min: Any) -> tuple[float
     return r, z0, z1, tm
 
 
-def cylinder_intervals(ox, oy, oz, dx, dy, dz, r, zmin, zmax):
-    """Entry and exit of unit-direction rays through the closed solid cylinder.
+def _slab_careful(oz, dz, zmin, zmax):
+    """Slab interval [s_in, s_out] for rays nearly or exactly parallel to the caps.
 
-    The no-checks kernel of :func:`intersect_cylinder` (the caller validates and
-    normalises): all arguments are 1-d float arrays of one length, ``(dx, dy, dz)`` unit.
-
-    Returns
-    -------
-    t_in, t_out : ndarray, shape (n,)
-        The line is inside the solid for ``t_in <= t <= t_out``; ``t_in > t_out`` (or
-        both infinite) where it misses. Units of the unit direction.
-    part_in, part_out : ndarray of int8, shape (n,)
-        The :class:`Part` through which the line enters / leaves.
-    vx, vy, half : ndarray, shape (n,)
-        The line's closest approach (vx, vy) to the axis and the half chord in t: the
-        side is crossed at (vx, vy) ∓ half (dx, dy), the radial directions of the
-        normals at entry and exit (accurate even where the hit point itself is
-        rounded, as for a thin cylinder seen from far away).
-
-    Notes
-    -----
-    Infinite cylinder: substituting the ray gives a t² + 2β t + c = 0 with
-    a = dx² + dy², β = dx ox + dy oy, c = ox² + oy² - r². The discriminant β² - ac
-    cancels catastrophically for far origins and thin cylinders; it equals
-    a (r - l)(r + l) with l the distance of the line from the axis at its closest
-    approach v = o - (β/a) d, which has no cancellation (Pharr, Jakob & Humphreys,
-    *Physically Based Rendering*, 4th ed., 6.3.2). The roots come from the stable pair
-    q = -(β + sign(β) √disc), t = q/a and t = c/q (no subtraction of near-equal values).
-    Slab: along z the ray enters the cap plane it meets first (zmin when going up) and
-    leaves through the other one.
+    For |dz| < 1e-200 the quotient (z - oz)/dz could overflow (or divide by zero). A
+    plane farther than _FAR along the ray is put at -inf if the origin is already on
+    the slab's side of it, +inf if the ray never gets there: no valid hit can be that
+    far away (coordinates are at most 1e100), so the answer is exactly the same.
     """
-    inf = np.inf
-    # --- the infinite solid cylinder x² + y² <= r²: an interval [lo, hi] of t
-    a = dx * dx + dy * dy
-    beta = dx * ox + dy * oy
-    c = ox * ox + oy * oy - r * r
-    side = a > 0  # a = 0: the ray is parallel to the axis and never crosses the side
-    a_safe = np.where(side, a, 1.0)
-    f = beta / a_safe  # closest approach to the axis at t = -f
-    vx = ox - f * dx
-    vy = oy - f * dy
-    l = np.sqrt(vx * vx + vy * vy)
-    disc = a * (r - l) * (r + l)
-    root = np.sqrt(np.maximum(disc, 0.0))  # disc < 0 lanes are misses, rejected below
-    half = root / a_safe
-    q = -(beta + np.copysign(root, beta))
-    t_a = q / a_safe
-    # q = 0 only for a double root at t = 0 (then t_a is that root) or a rejected lane.
-    t_b = np.divide(c, q, out=t_a.copy(), where=q != 0)
-    lo = np.where(side, np.minimum(t_a, t_b), -inf)
-    hi = np.where(side, np.maximum(t_a, t_b), inf)
-    misses_tube = np.where(side, disc < 0, c > 0)
-
-    # --- the slab zmin <= z <= zmax: an interval [s_in, s_out] of t
-    up = dz >= 0  # -0.0 counts as up; dz = 0 is handled by the _FAR test below
+    up = dz >= 0  # dz = -0.0 counts as up, like +0.0
     n_in = np.where(up, zmin, zmax) - oz
     n_out = np.where(up, zmax, zmin) - oz
     adz = np.abs(dz)
     sdz = np.where(up, adz, -adz)  # dz with -0.0 turned into +0.0
-    # A plane farther than _FAR (a parallel plane, dz = 0, included) is at ±inf: -inf if
-    # the origin is already on the slab's side of it, +inf if the ray never gets there.
-    s_in = np.where(np.where(up, n_in <= 0, n_in >= 0), -inf, inf)
-    s_out = np.where(np.where(up, n_out >= 0, n_out <= 0), inf, -inf)
+    s_in = np.where(np.where(up, n_in <= 0, n_in >= 0), -np.inf, np.inf)
+    s_out = np.where(np.where(up, n_out >= 0, n_out <= 0), np.inf, -np.inf)
     reach = adz * _FAR
     np.divide(n_in, sdz, out=s_in, where=np.abs(n_in) < reach)
     np.divide(n_out, sdz, out=s_out, where=np.abs(n_out) < reach)
+    return s_in, s_out
 
-    # --- both at once: enter at the later start, leave at the earlier end
+
+def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
+    """The nearest hits of rays with unit directions: the no-checks kernel.
+
+    :func:`intersect_cylinder` validates, normalises and calls this on chunks of rays.
+
+    Parameters
+    ----------
+    ox, oy, oz, dx, dy, dz : ndarray, shape (m,)
+        Contiguous origin and unit-direction components.
+    inv_len : ndarray, shape (m,)
+        1 / |D| of the caller's directions: t is returned in the caller's units.
+    r, zmin, zmax, t_min : float
+        As for :func:`intersect_cylinder`, already checked.
+
+    Returns
+    -------
+    t : ndarray, shape (m,)
+    normal : ndarray, shape (3, m)
+    part : ndarray of int8, shape (m,)
+
+    Notes
+    -----
+    *Infinite cylinder.* Substituting the ray gives a t² + 2β t + c = 0 with
+    a = dx² + dy², β = dx ox + dy oy, c = ox² + oy² - r². The textbook discriminant
+    β² - ac cancels catastrophically for far origins and thin cylinders. By Lagrange's
+    identity it equals r² a - ĉ² with ĉ = ox dy - oy dx, and ĉ² / a = l² is the squared
+    distance of the line from the axis at its closest approach: no large terms cancel
+    (the closest-approach form of Pharr, Jakob & Humphreys, *Physically Based
+    Rendering*, 4th ed., 6.3.2). The roots come from the stable pair
+    q = -(β + sign(β) √disc), t = q/a and t = c/q, which never subtracts near-equal
+    values. The side is crossed at the closest approach point ĉ/a (dy, -dx) ∓
+    (√disc / a)(dx, dy), which gives the radial normal without cancellation.
+
+    *Early rejection.* A line that misses the infinite cylinder (disc < 0) or starts
+    outside the slab and moves away from it cannot hit; such rays are dropped before
+    any root, cap or normal is computed.
+
+    *Caps only when they matter.* The closed cylinder is the intersection of the solid
+    infinite cylinder (t in [t_lo, t_hi]) and the slab zmin <= z <= zmax (t between the
+    two cap-plane crossings). The ray enters at the later of the two starts and leaves
+    at the earlier of the two ends; a cap is hit exactly when its plane crossing is the
+    binding bound, so the exam's disc test for t3, t4 is never needed. Ties (the rim)
+    go to the side, as in the five-step version.
+    """
+    r2 = r * r
+    a = dx * dx + dy * dy
+    cross = ox * dy - oy * dx
+    disc = r2 * a - cross * cross
+    alive = disc >= 0
+    parallel = a == 0  # parallel to the axis: cross = 0, so disc = 0 above; decide by c
+    if parallel.any():
+        alive[parallel] = (ox[parallel] ** 2 + oy[parallel] ** 2) <= r2
+    # outside the slab and moving away from it (or along it)
+    alive &= ~(((oz > zmax) & (dz >= 0)) | ((oz < zmin) & (dz <= 0)))
+
+    m = len(ox)
+    t_out = np.full(m, np.inf)
+    normal = np.zeros((3, m))
+    part_out = np.zeros(m, dtype=np.int8)
+    idx = np.flatnonzero(alive)
+    if len(idx) == 0:
+        return t_out, normal, part_out
+    ox, oy, oz, dx, dy, dz = ox[idx], oy[idx], oz[idx], dx[idx], dy[idx], dz[idx]
+    a, cross, disc, inv_len = a[idx], cross[idx], disc[idx], inv_len[idx]
+
+    # --- the solid infinite cylinder: [lo, hi]
+    parallel = a == 0
+    any_parallel = parallel.any()
+    if any_parallel:
+        a[parallel] = 1.0  # their quadratic has no roots; [lo, hi] is set to all t below
+    beta = dx * ox + dy * oy
+    c = ox * ox + oy * oy - r2
+    root = np.sqrt(disc)
+    q = -(beta + np.copysign(root, beta))
+    t_a = q / a
+    zero_q = q == 0  # beta = 0 and disc = 0: a double root at t = 0, which t_a holds
+    any_zero_q = zero_q.any()
+    if any_zero_q:
+        q[zero_q] = 1.0
+    t_b = c / q
+    if any_zero_q:
+        t_b[zero_q] = t_a[zero_q]
+    lo = np.minimum(t_a, t_b)
+    hi = np.maximum(t_a, t_b)
+    if any_parallel:
+        lo[parallel] = -np.inf
+        hi[parallel] = np.inf
+
+    # --- the slab: [s_in, s_out]
+    near_flat = np.abs(dz) < 1e-200  # (z - oz)/dz might overflow, or dz = 0
+    if near_flat.any():
+        s_in, s_out = _slab_careful(oz, dz, zmin, zmax)
+    else:
+        t_bottom = (zmin - oz) / dz
+        t_top = (zmax - oz) / dz
+        s_in = np.minimum(t_bottom, t_top)
+        s_out = np.maximum(t_bottom, t_top)
+
+    # --- both: enter at the later start, leave at the earlier end
     t_in = np.maximum(lo, s_in)
-    t_out = np.minimum(hi, s_out)
-    t_in[misses_tube] = inf
-    cap_in = np.where(up, np.int8(Part.BOTTOM), np.int8(Part.TOP))
-    cap_out = np.where(up, np.int8(Part.TOP), np.int8(Part.BOTTOM))
-    part_in = np.where(s_in > lo, cap_in, np.int8(Part.SIDE))  # a tie (rim) goes to the side
-    part_out = np.where(s_out < hi, cap_out, np.int8(Part.SIDE))
-    return t_in, t_out, part_in, part_out, vx, vy, half
-
-
-def _intersect_chunk(E, D, r, zmin, zmax, t_min, t_out, n_out, p_out):
-    ox, oy, oz = E[:, 0], E[:, 1], E[:, 2]
-    length = np.sqrt(np.einsum("ij,ij->i", D, D))
-    d = D / length[:, None]
-    dx, dy, dz = d[:, 0], d[:, 1], d[:, 2]
-    t_in, t_exit, part_in, part_exit, vx, vy, half = cylinder_intervals(
-        ox, oy, oz, dx, dy, dz, r, zmin, zmax
-    )
+    t_exit = np.minimum(hi, s_out)
     crosses = t_in <= t_exit
-    # Back to the caller's units of t (direction as given, not unit) before comparing.
-    T_in = t_in / length
-    T_exit = t_exit / length
+    T_in = t_in * inv_len  # the caller's units of t, before comparing with t_min
+    T_exit = t_exit * inv_len
     use_in = crosses & (T_in >= t_min)
-    use_exit = crosses & ~use_in & (T_exit >= t_min)  # origin inside (or in front of t_min)
+    use_exit = crosses & ~use_in & (T_exit >= t_min)  # origin inside, or t_min passed
     found = use_in | use_exit
-    t_out[:] = np.where(use_in, T_in, np.where(use_exit, T_exit, np.inf))
-    part = np.where(use_in, part_in, np.where(use_exit, part_exit, np.int8(Part.MISS)))
-    p_out[:] = part
-    # Outward normal: radial on the side, ∓z on the caps. The side point in the xy-plane
-    # is (vx, vy) ∓ half (dx, dy) (entry / exit), of length r: never zero.
+    t_out[idx] = np.where(use_in, T_in, np.where(use_exit, T_exit, np.inf))
+
+    via_cap = np.where(use_in, s_in > lo, s_out < hi)
+    bottom = use_in == (dz > 0)  # entering going up, or leaving going down
+    part = np.where(via_cap, np.where(bottom, Part.BOTTOM, Part.TOP), Part.SIDE).astype(np.int8)
+    part[~found] = Part.MISS
+    part_out[idx] = part
+
+    # --- outward normals: radial on the side, -z / +z on the caps
+    k = cross / a
+    half = root / a
     h = np.where(use_in, -half, half)
-    nx = vx + h * dx
-    ny = vy + h * dy
+    nx = k * dy + h * dx
+    ny = h * dy - k * dx
     on_side = part == Part.SIDE
-    rho = np.where(on_side, np.hypot(nx, ny), 1.0)
-    n_out[:, 0] = np.where(on_side, nx / rho, 0.0)
-    n_out[:, 1] = np.where(on_side, ny / rho, 0.0)
-    n_out[:, 2] = np.where(part == Part.TOP, 1.0, np.where(part == Part.BOTTOM, -1.0, 0.0))
-    n_out[~found] = 0.0
+    inv_rho = np.where(on_side, 1.0 / np.sqrt(np.where(on_side, nx * nx + ny * ny, 1.0)), 0.0)
+    normal[0, idx] = nx * inv_rho
+    normal[1, idx] = ny * inv_rho
+    normal[2, idx] = (part == Part.TOP).astype(float) - (part == Part.BOTTOM)
+    return t_out, normal, part_out
 
 
 def intersect_cylinder(
@@ -226,9 +267,10 @@ def intersect_cylinder(
     -----
     The hit is the smallest t >= t_min where P(t) lies on the surface: the entry into
     the solid if that is at or after ``t_min``, else the exit (an origin inside the
-    cylinder sees the inside of the wall or cap it leaves through). See
-    :func:`cylinder_intervals` for the numerics. Computed for all rays at once, in
-    chunks of :data:`CHUNK`; no Python loop per ray.
+    cylinder sees the inside of the wall or cap it leaves through). Computed for all
+    rays at once, in
+    chunks of :data:`CHUNK`; no Python loop per ray. See :func:`cylinder_hits_unit`
+    for the numerics and the optimisations.
 
     References
     ----------
@@ -243,7 +285,14 @@ def intersect_cylinder(
     part = np.empty(n, dtype=np.int8)
     for s in range(0, n, CHUNK):
         e = slice(s, s + CHUNK)
-        _intersect_chunk(E[e], D[e], r, z0, z1, tm, t[e], normal[e], part[e])
+        (ox, oy, oz), (dx, dy, dz) = E[e].T.copy(), D[e].T.copy()  # contiguous components
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        inv_len = 1.0 / length
+        dx /= length
+        dy /= length
+        dz /= length
+        t[e], normal_T, part[e] = cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, z0, z1, tm)
+        normal[e] = normal_T.T
     if shape == ():
         return Hit(float(t[0]), normal[0], Part(int(part[0])))
     return Hit(t.reshape(shape), normal.reshape((*shape, 3)), part.reshape(shape))

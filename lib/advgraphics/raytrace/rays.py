@@ -100,7 +100,7 @@ def as_rays(origins: Any, directions: Any) -> tuple[np.ndarray, np.ndarray, tupl
     Returns
     -------
     E, D : ndarray, shape (n, 3)
-        Contiguous float64 copies, flattened over the leading shape.
+        float64, flattened over the leading shape (possibly a broadcast view: read only).
     shape : tuple of int
         The common leading shape (``()`` for a single ray).
 
@@ -118,8 +118,8 @@ def as_rays(origins: Any, directions: Any) -> tuple[np.ndarray, np.ndarray, tupl
         raise ValueError(
             f"origins of shape {E.shape} and directions of shape {D.shape} do not match"
         ) from None
-    E = np.ascontiguousarray(np.broadcast_to(E, (*shape, 3)).reshape(-1, 3))
-    D = np.ascontiguousarray(np.broadcast_to(D, (*shape, 3)).reshape(-1, 3))
+    E = np.broadcast_to(E, (*shape, 3)).reshape(-1, 3)
+    D = np.broadcast_to(D, (*shape, 3)).reshape(-1, 3)
     # Coordinates are at most 1e100, so a squared length below 1e-200 is a zero vector
     # or one too short to normalise without underflow: both are rejected.
     short = np.einsum("ij,ij->i", D, D) < 1e-200
