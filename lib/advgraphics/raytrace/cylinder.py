@@ -23,6 +23,7 @@ the side) and the smallest valid t winning.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -31,7 +32,9 @@ from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_rays, chec
 
 __all__ = [
     "CHUNK",
+    "Candidates",
     "check_cylinder",
+    "cylinder_candidates",
     "cylinder_hits_unit",
     "intersect_cylinder",
     "intersect_cylinder_five_step",
@@ -380,3 +383,107 @@ def intersect_cylinder_five_step(
     else:
         normal = np.array([0.0, 0.0, 1.0 if part == Part.TOP else -1.0])
     return Hit(ti, normal, part)
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """The exam's four candidates for each ray, step by step (see :func:`cylinder_candidates`).
+
+    Attributes
+    ----------
+    t : ndarray, shape (..., 4)
+        t1, t2 (the side, t1 <= t2), t3 (the cap z = zmin), t4 (the cap z = zmax);
+        ``np.inf`` where a candidate does not exist.
+    exists : ndarray of bool, shape (..., 4)
+        Step 1 / 3: real roots (a ≠ 0 and disc >= 0) / cap planes crossed (z_D ≠ 0).
+    on_surface : ndarray of bool, shape (..., 4)
+        Step 2 / 3: zmin <= z <= zmax on the side / x² + y² <= r² on the caps.
+    in_front : ndarray of bool, shape (..., 4)
+        Step 4: t >= t_min.
+    winner : ndarray of int, shape (...)
+        Step 5: index 0..3 of the smallest valid candidate, -1 for a miss.
+    """
+
+    t: np.ndarray
+    exists: np.ndarray
+    on_surface: np.ndarray
+    in_front: np.ndarray
+    winner: np.ndarray
+
+    @property
+    def valid(self) -> np.ndarray:
+        """Candidates that pass every step, shape (..., 4)."""
+        return self.exists & self.on_surface & self.in_front
+
+
+def cylinder_candidates(
+    origins: Any,
+    directions: Any,
+    radius: float = 1.0,
+    zmin: float = 0.0,
+    zmax: float = 1.0,
+    t_min: float = 0.0,
+) -> Candidates:
+    """Every ray's candidates t1..t4 and the verdict of each of the five steps.
+
+    The exam's algorithm for many rays at once with numpy, each step kept visible (for
+    figures, and as the "vectorised but not optimised" version in the benchmark): all
+    four candidates are computed for every ray, with the textbook formulas of
+    :func:`intersect_cylinder_five_step` (whose answer :attr:`Candidates.winner` is).
+
+    Parameters
+    ----------
+    origins, directions : array_like, shape (3,) or (..., 3)
+    radius, zmin, zmax, t_min : float
+        As for :func:`intersect_cylinder`.
+
+    Returns
+    -------
+    Candidates
+    """
+    r, z0, z1, tm = check_cylinder(radius, zmin, zmax, t_min)
+    E, D, shape = as_rays(origins, directions)
+    (xE, yE, zE), (xD, yD, zD) = E.T, D.T
+    n = len(E)
+    t = np.full((n, 4), np.inf)
+    exists = np.zeros((n, 4), dtype=bool)
+    # (1) a t² + b t + c = 0; real roots where a ≠ 0 and disc >= 0
+    a = xD * xD + yD * yD
+    b = 2.0 * (xE * xD + yE * yD)
+    c = xE * xE + yE * yE - r * r
+    real = a != 0
+    disc = b * b - 4.0 * a * c
+    real &= disc >= 0
+    s = np.sqrt(disc[real])
+    t[real, 0] = (-b[real] - s) / (2.0 * a[real])
+    t[real, 1] = (-b[real] + s) / (2.0 * a[real])
+    exists[:, 0] = exists[:, 1] = real
+    # (3) the cap planes, where z_D ≠ 0 (no division otherwise)
+    crossing = zD != 0
+    t[crossing, 2] = (z0 - zE[crossing]) / zD[crossing]
+    t[crossing, 3] = (z1 - zE[crossing]) / zD[crossing]
+    exists[:, 2] = exists[:, 3] = crossing
+    # (2) and (3): on the finite surface? Evaluated at the existing candidates only.
+    ts = np.where(exists, t, 0.0)
+    x = xE[:, None] + ts * xD[:, None]
+    y = yE[:, None] + ts * yD[:, None]
+    z = zE[:, None] + ts * zD[:, None]
+    on_surface = np.empty((n, 4), dtype=bool)
+    on_surface[:, :2] = (z0 <= z[:, :2]) & (z[:, :2] <= z1)
+    on_surface[:, 2:] = x[:, 2:] ** 2 + y[:, 2:] ** 2 <= r * r
+    on_surface &= exists
+    # (4) in front of t_min
+    in_front = exists & (t >= tm)
+    # (5) the smallest valid one (the first listed on a tie; caps in the order met)
+    valid = exists & on_surface & in_front
+    order = np.where(zD[:, None] < 0, [0, 1, 3, 2], [0, 1, 2, 3])
+    t_ordered = np.take_along_axis(np.where(valid, t, np.inf), order, axis=1)
+    first = np.take_along_axis(order, np.argmin(t_ordered, axis=1)[:, None], axis=1)[:, 0]
+    winner = np.where(valid.any(axis=1), first, -1)
+    return Candidates(
+        t.reshape((*shape, 4)),
+        exists.reshape((*shape, 4)),
+        on_surface.reshape((*shape, 4)),
+        in_front.reshape((*shape, 4)),
+        winner.reshape(shape),
+    )

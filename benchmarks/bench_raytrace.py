@@ -1,0 +1,145 @@
+"""Benchmark: 10^6 random rays against the closed cylinder.
+
+Prints rays per second for
+
+- ``intersect_cylinder`` (numpy, all rays at once, with early rejection),
+- ``cylinder_candidates`` (numpy, the five steps as stated: all four candidates per ray),
+- ``intersect_cylinder_five_step`` (plain Python, one ray at a time; a subsample is
+  timed and scaled),
+- ``cylinder_loop.c`` (the same algorithm as ``intersect_cylinder``, one ray at a time,
+  compiled with the system C compiler at -O2 and run single-threaded through ctypes),
+
+and the ratios. Target (issue 5): ``intersect_cylinder`` within 3x of the compiled loop.
+Each time is the best of several repeats (the machine is shared). The rays start on a
+sphere around the cylinder and aim at random points of a box a little larger than it,
+so that most rays hit and some miss.
+
+Run: ``make bench`` or ``.venv/bin/python benchmarks/bench_raytrace.py [n_rays]``.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from advgraphics.raytrace import Part, intersect_cylinder, intersect_cylinder_five_step
+from advgraphics.raytrace.cylinder import cylinder_candidates
+
+HERE = Path(__file__).resolve().parent
+SOURCE = HERE / "cylinder_loop.c"
+BUILD = HERE / "_build"
+TARGET_RATIO_TO_C = 3.0
+RADIUS, ZMIN, ZMAX = 1.0, 0.0, 1.0
+
+
+def random_rays(n: int, seed: int = 2026) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    u = rng.normal(size=(n, 3))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    origins = 4.0 * u + [0.0, 0.0, 0.5]
+    targets = rng.uniform([-1.2, -1.2, -0.2], [1.2, 1.2, 1.2], size=(n, 3))
+    return origins, targets - origins
+
+
+def best_of(repeats: int, fn) -> float:
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def build_c_loop():
+    """Compile cylinder_loop.c into benchmarks/_build and load it; None without a compiler."""
+    cc = shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
+    if cc is None:
+        return None
+    BUILD.mkdir(exist_ok=True)
+    lib_path = BUILD / "cylinder_loop.so"
+    if not lib_path.exists() or lib_path.stat().st_mtime < SOURCE.stat().st_mtime:
+        cmd = [cc, "-O2", "-shared", "-fPIC", "-o", str(lib_path), str(SOURCE), "-lm"]
+        subprocess.run(cmd, check=True)
+    lib = ctypes.CDLL(str(lib_path))
+    array = np.ctypeslib.ndpointer
+    lib.intersect_cylinder_loop.argtypes = [
+        ctypes.c_long,
+        array(np.float64, flags="C_CONTIGUOUS"),
+        array(np.float64, flags="C_CONTIGUOUS"),
+        ctypes.c_double,
+        ctypes.c_double,
+        ctypes.c_double,
+        ctypes.c_double,
+        array(np.float64, flags="C_CONTIGUOUS"),
+        array(np.float64, flags="C_CONTIGUOUS"),
+        array(np.int8, flags="C_CONTIGUOUS"),
+    ]
+    lib.intersect_cylinder_loop.restype = None
+    return lib
+
+
+def main(n: int = 10**6) -> int:
+    E, D = random_rays(n)
+    print(f"{n:,} random rays against the closed cylinder r = {RADIUS}, {ZMIN} <= z <= {ZMAX}")
+
+    t_numpy = best_of(5, lambda: intersect_cylinder(E, D, RADIUS, ZMIN, ZMAX))
+    hit = intersect_cylinder(E, D, RADIUS, ZMIN, ZMAX)
+    print(f"  {np.mean(hit.part != Part.MISS):.0%} of the rays hit")
+    rows = [("intersect_cylinder (numpy, optimised)", t_numpy)]
+
+    m_steps = min(n, 200_000)
+    t_steps = best_of(2, lambda: cylinder_candidates(E[:m_steps], D[:m_steps], RADIUS, ZMIN, ZMAX))
+    rows.append(("cylinder_candidates (numpy, five steps as stated)", t_steps * n / m_steps))
+
+    m_py = min(n, 20_000)
+    t_py = best_of(
+        1,
+        lambda: [intersect_cylinder_five_step(E[k], D[k], RADIUS, ZMIN, ZMAX) for k in range(m_py)],
+    )
+    rows.append((f"five-step per ray, Python, with its checks ({m_py:,} timed)", t_py * n / m_py))
+
+    lib = build_c_loop()
+    t_c = None
+    if lib is not None:
+        t = np.empty(n)
+        normal = np.empty((n, 3))
+        part = np.empty(n, dtype=np.int8)
+        Ec, Dc = np.ascontiguousarray(E), np.ascontiguousarray(D)
+
+        def run_c():
+            lib.intersect_cylinder_loop(n, Ec, Dc, RADIUS, ZMIN, ZMAX, 0.0, t, normal, part)
+
+        t_c = best_of(5, run_c)
+        rows.append(("cylinder_loop.c (compiled -O2, one thread)", t_c))
+        # The same algorithm: the same answers (to the last bit, in practice).
+        assert np.array_equal(part, hit.part), "C loop and numpy disagree on parts"
+        found = part != Part.MISS
+        worst = np.max(np.abs(t[found] - hit.t[found]), initial=0.0)
+        print(f"  C loop and numpy agree: same parts, largest |t difference| {worst:.1e}")
+    else:
+        print("  no C compiler (cc, gcc, clang) found: the compiled comparison is skipped")
+
+    print(f"  {'version':58s} {'seconds':>8s} {'rays/s':>12s} {'vs numpy':>9s}")
+    for name, seconds in rows:
+        print(f"  {name:58s} {seconds:8.3f} {n / seconds:12.3g} {seconds / t_numpy:8.1f}x")
+    print(
+        f"  intersect_cylinder is {t_py * n / m_py / t_numpy:.0f}x faster than the per-ray Python"
+    )
+    if t_c is not None:
+        ratio = t_numpy / t_c
+        verdict = "target met" if ratio <= TARGET_RATIO_TO_C else "TARGET MISSED"
+        print(
+            f"  intersect_cylinder takes {ratio:.2f}x the compiled loop's time "
+            f"(target <= {TARGET_RATIO_TO_C:.0f}x): {verdict}"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(int(sys.argv[1]) if len(sys.argv) > 1 else 10**6))
