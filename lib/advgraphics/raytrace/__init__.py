@@ -4,11 +4,57 @@ Modules, one concept each:
 
 - :mod:`~advgraphics.raytrace.rays` -- rays P(t) = E + tD, the :class:`Hit` result and
   :class:`Part`, the checks at the boundary.
+- :mod:`~advgraphics.raytrace.derive` -- substituting the ray into implicit surfaces with
+  sympy: the quadratic's coefficients, the discriminant.
 - :mod:`~advgraphics.raytrace.cylinder` -- the closed finite cylinder: the exam's
-  five-step algorithm as stated, and the robust vectorised version.
+  five-step algorithm as stated (per ray, and :func:`cylinder_candidates` for many), and
+  the robust, vectorised, optimised :func:`intersect_cylinder`.
+- :mod:`~advgraphics.raytrace.sphere`, :mod:`~advgraphics.raytrace.plane` -- the other
+  shapes of the renderer's scenes.
+- :mod:`~advgraphics.raytrace.transform` -- cylinders with any axis and position.
+- :mod:`~advgraphics.raytrace.renderer` -- pinhole camera, Lambert + Phong, shadows.
 """
 
-from advgraphics.raytrace.cylinder import intersect_cylinder, intersect_cylinder_five_step
+from advgraphics.raytrace.cylinder import (
+    Candidates,
+    cylinder_candidates,
+    intersect_cylinder,
+    intersect_cylinder_five_step,
+)
+from advgraphics.raytrace.plane import intersect_plane
 from advgraphics.raytrace.rays import Hit, Part
+from advgraphics.raytrace.renderer import (
+    Camera,
+    Cylinder,
+    Ground,
+    Light,
+    Material,
+    Scene,
+    Sphere,
+    camera_rays,
+    render,
+)
+from advgraphics.raytrace.sphere import intersect_sphere
+from advgraphics.raytrace.transform import Frame, intersect_cylinder_between
 
-__all__ = ["Hit", "Part", "intersect_cylinder", "intersect_cylinder_five_step"]
+__all__ = [
+    "Camera",
+    "Candidates",
+    "Cylinder",
+    "Frame",
+    "Ground",
+    "Hit",
+    "Light",
+    "Material",
+    "Part",
+    "Scene",
+    "Sphere",
+    "camera_rays",
+    "cylinder_candidates",
+    "intersect_cylinder",
+    "intersect_cylinder_between",
+    "intersect_cylinder_five_step",
+    "intersect_plane",
+    "intersect_sphere",
+    "render",
+]

@@ -28,7 +28,14 @@ from typing import Any
 
 import numpy as np
 
-from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_rays, check_coordinate
+from advgraphics.raytrace.rays import (
+    Hit,
+    Part,
+    as_rays,
+    check_coordinate,
+    check_radius,
+    check_t_min,
+)
 
 __all__ = [
     "CHUNK",
@@ -60,19 +67,12 @@ def check_cylinder(radius: Any, zmin: Any, zmax: Any, t_min: Any) -> tuple[float
         number of magnitude at most :data:`~advgraphics.raytrace.rays.COORDINATE_LIMIT`
         (radius: between 1 / COORDINATE_LIMIT and COORDINATE_LIMIT).
     """
-    r = check_coordinate(radius, "radius")
-    if r <= 0:
-        raise ValueError(f"radius must be > 0, got {radius!r}")
-    if r < 1.0 / COORDINATE_LIMIT:
-        raise ValueError(f"radius must be at least {1 / COORDINATE_LIMIT:g}, got {radius!r}")
+    r = check_radius(radius)
     z0 = check_coordinate(zmin, "zmin")
     z1 = check_coordinate(zmax, "zmax")
     if z0 > z1:
         raise ValueError(f"zmin must be <= zmax, got zmin={zmin!r} > zmax={zmax!r}")
-    tm = check_coordinate(t_min, "t_min")
-    if tm < 0:
-        raise ValueError(f"t_min must be >= 0 (rays start at t = 0), got {t_min!r}")
-    return r, z0, z1, tm
+    return r, z0, z1, check_t_min(t_min)
 
 
 def _slab_careful(oz, dz, zmin, zmax):

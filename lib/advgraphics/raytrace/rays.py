@@ -19,7 +19,17 @@ import numpy as np
 
 from advgraphics.validation import as_finite_array
 
-__all__ = ["COORDINATE_LIMIT", "Hit", "Part", "as_rays", "check_coordinate", "point_at"]
+__all__ = [
+    "COORDINATE_LIMIT",
+    "Hit",
+    "Part",
+    "as_point",
+    "as_rays",
+    "check_coordinate",
+    "check_radius",
+    "check_t_min",
+    "point_at",
+]
 
 #: Largest magnitude accepted for a coordinate (origins, radii, cap heights).
 #: Squares of coordinates (about 1e200) then stay far from overflow (1.8e308), so
@@ -74,6 +84,32 @@ def check_coordinate(value: Any, name: str) -> float:
     if abs(x) > COORDINATE_LIMIT:
         raise ValueError(f"{name} must be at most {COORDINATE_LIMIT:g} in magnitude, got {x!r}")
     return x
+
+
+def check_radius(value: Any, name: str = "radius") -> float:
+    """A radius: a finite float between 1 / COORDINATE_LIMIT and COORDINATE_LIMIT."""
+    r = check_coordinate(value, name)
+    if r <= 0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    if r < 1.0 / COORDINATE_LIMIT:
+        raise ValueError(f"{name} must be at least {1 / COORDINATE_LIMIT:g}, got {value!r}")
+    return r
+
+
+def check_t_min(value: Any) -> float:
+    """``t_min``: a finite float >= 0."""
+    tm = check_coordinate(value, "t_min")
+    if tm < 0:
+        raise ValueError(f"t_min must be >= 0 (rays start at t = 0), got {value!r}")
+    return tm
+
+
+def as_point(value: Any, name: str) -> np.ndarray:
+    """One 3-vector (a centre, a point, a normal) of finite coordinates <= COORDINATE_LIMIT."""
+    arr = _as_vectors(value, name)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} must be one 3-vector, shape (3,), got shape {arr.shape}")
+    return arr
 
 
 def _as_vectors(value: Any, name: str) -> np.ndarray:
