@@ -1,0 +1,208 @@
+"""advgraphics.raytrace: sphere, plane, cylinders with any axis, the candidates t1..t4."""
+
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from advgraphics.raytrace import (
+    Frame,
+    Part,
+    cylinder_candidates,
+    intersect_cylinder,
+    intersect_cylinder_between,
+    intersect_cylinder_five_step,
+    intersect_plane,
+    intersect_sphere,
+)
+
+# ----------------------------------------------------------------------------------------
+# Sphere
+
+
+def test_sphere_cases():
+    assert intersect_sphere([0, 0, -5], [0, 0, 2]).t == 2.0  # t in units of D
+    inside = intersect_sphere([0, 0, 0], [1, 0, 0])
+    assert inside.t == 1.0
+    np.testing.assert_array_equal(inside.normal, [1, 0, 0])  # outward at the exit
+    tangent = intersect_sphere([1, -3, 0], [0, 1, 0])  # disc = 0 exactly
+    assert tangent.t == 3.0 and tangent.part == Part.SIDE
+    assert intersect_sphere([0, 0, 5], [0, 0, 1]).part == Part.MISS  # behind
+    assert intersect_sphere([0, 0, 1], [0, 0, -1]).t == 0.0  # starts on it: acne
+    assert intersect_sphere([0, 0, 1], [0, 0, -1], t_min=1e-9).t == 2.0
+    moved = intersect_sphere([3, 4, 10], [0, 0, -1], center=(3, 4, 0), radius=2)
+    assert moved.t == 8.0
+
+
+def test_sphere_far_and_tiny_agrees_with_exact_arithmetic():
+    rng = np.random.default_rng(8)
+    r, dist = 1e-3, 1e4
+    for _ in range(100):
+        aim = rng.normal(size=3)
+        aim *= 0.8 * r / np.linalg.norm(aim)  # a point well inside: not grazing
+        back = rng.normal(size=3)
+        back /= np.linalg.norm(back)
+        E = aim + dist * back
+        D = aim - E
+        hit = intersect_sphere(E, D, radius=r)
+        with mpmath.workdps(60):
+            e = [mpmath.mpf(float(v)) for v in E]
+            d = [mpmath.mpf(float(v)) for v in D]
+            a = sum(v * v for v in d)
+            b = 2 * sum(u * v for u, v in zip(e, d, strict=True))
+            c = sum(v * v for v in e) - mpmath.mpf(r) ** 2
+            t_exact = (-b - mpmath.sqrt(b * b - 4 * a * c)) / (2 * a)
+            error = abs(mpmath.mpf(hit.t) - t_exact) * mpmath.sqrt(a)
+        assert float(error) <= 1e-9 * r + 1e-15 * dist
+
+
+@given(
+    E=st.tuples(*[st.floats(-5, 5)] * 3),
+    D=st.tuples(*[st.floats(-1, 1)] * 3).filter(lambda v: math.hypot(*v) > 1e-2),
+    r=st.floats(0.1, 3),
+)
+def test_sphere_hit_lies_on_it(E, D, r):
+    hit = intersect_sphere(E, D, radius=r)
+    if hit.part == Part.MISS:
+        # the line's closest point is outside, or the sphere is behind
+        return
+    P = np.add(E, hit.t * np.asarray(D))
+    assert abs(np.linalg.norm(P) - r) <= 1e-12 * (1 + np.abs(E).max())
+    np.testing.assert_allclose(hit.normal, P / np.linalg.norm(P), atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"radius": 0}, "radius must be > 0"),
+        ({"center": (0, 0)}, "center must be 3-vectors"),
+        ({"center": [[0, 0, 0]]}, "center must be one 3-vector"),
+        ({"directions": (0, 0, 0)}, "zero-length direction"),
+        ({"origins": (np.nan, 0, 0)}, "origins contains NaN"),
+        ({"t_min": -1}, "t_min must be >= 0"),
+    ],
+)
+def test_sphere_bad_input(kwargs, message):
+    args = {"origins": (0, 0, -5), "directions": (0, 0, 1), **kwargs}
+    with pytest.raises(ValueError, match=message):
+        intersect_sphere(args.pop("origins"), args.pop("directions"), **args)
+
+
+# ----------------------------------------------------------------------------------------
+# Plane
+
+
+def test_plane_cases():
+    down = intersect_plane([1, 2, 5], [0, 0, -2])
+    assert down.t == 2.5 and down.part == Part.SIDE
+    np.testing.assert_array_equal(down.normal, [0, 0, 1])
+    below = intersect_plane([0, 0, -1], [0, 0, 1])  # from behind: same normal
+    assert below.t == 1.0
+    np.testing.assert_array_equal(below.normal, [0, 0, 1])
+    assert intersect_plane([0, 0, 5], [1, 0, 0]).part == Part.MISS  # parallel: no division
+    assert intersect_plane([0, 0, 0], [1, 0, 0]).part == Part.MISS  # in the plane
+    assert intersect_plane([0, 0, 5], [0, 0, 1]).part == Part.MISS  # moving away
+    tilted = intersect_plane([0, 0, 0], [1, 1, 0], point=(2, 0, 0), normal=(3, 0, 0))
+    assert tilted.t == 2.0
+    np.testing.assert_array_equal(tilted.normal, [1, 0, 0])
+    assert intersect_plane([1, 0, 1e-300], [0, 0, -1e-20]).t == pytest.approx(1e-280)
+    assert intersect_plane([0, 0, 1e99], [1, 0, -1e-300]).part == Part.MISS  # beyond 1e300
+
+
+def test_plane_bad_input():
+    with pytest.raises(ValueError, match="normal must be non-zero"):
+        intersect_plane([0, 0, 1], [0, 0, -1], normal=(0, 0, 0))
+    with pytest.raises(ValueError, match="point must be 3-vectors"):
+        intersect_plane([0, 0, 1], [0, 0, -1], point=(0, 0))
+    with pytest.raises(ValueError, match="do not match"):
+        intersect_plane(np.zeros((2, 3)), np.ones((4, 3)))
+
+
+# ----------------------------------------------------------------------------------------
+# Cylinders with any axis
+
+
+@pytest.mark.parametrize("axis", [(0, 0, 1), (0, 0, -1), (1, 0, 0), (1, 2, 3), (0, -1e-3, -1)])
+def test_frame_is_orthonormal_and_right_handed(axis):
+    frame = Frame.along((1, 2, 3), axis)
+    np.testing.assert_allclose(frame.axes @ frame.axes.T, np.eye(3), atol=1e-15)
+    assert np.linalg.det(frame.axes) == pytest.approx(1.0)
+    np.testing.assert_allclose(frame.axes[2], np.divide(axis, np.linalg.norm(axis)))
+    np.testing.assert_allclose(frame.points_to_local([1, 2, 3]), 0, atol=1e-15)
+
+
+def test_cylinder_between_equals_canonical_one_moved():
+    """A random rigid motion of scene and rays leaves t and part unchanged."""
+    rng = np.random.default_rng(21)
+    E = rng.normal(size=(3000, 3)) * 2
+    D = rng.normal(size=(3000, 3))
+    canonical = intersect_cylinder(E, D, 0.8, 0.0, 1.7)
+    Q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    Q *= np.sign(np.linalg.det(Q))
+    shift = rng.normal(size=3) * 5
+    base, top = shift, shift + Q @ [0, 0, 1.7]
+    moved = intersect_cylinder_between(E @ Q.T + shift, D @ Q.T, base, top, 0.8)
+    np.testing.assert_array_equal(moved.part, canonical.part)
+    found = canonical.part != Part.MISS
+    np.testing.assert_allclose(moved.t[found], canonical.t[found], rtol=1e-9)
+    np.testing.assert_allclose(moved.normal[found], canonical.normal[found] @ Q.T, atol=1e-9)
+
+
+def test_cylinder_between_parts_follow_base_and_top():
+    hit = intersect_cylinder_between([5, 0.2, 0], [-1, 0, 0], (0, 0, 0), (2, 0, 0), 1.0)
+    assert hit.t == pytest.approx(3.0) and hit.part == Part.TOP
+    np.testing.assert_allclose(hit.normal, [1, 0, 0], atol=1e-15)
+    hit = intersect_cylinder_between([-5, 0.2, 0], [1, 0, 0], (0, 0, 0), (2, 0, 0), 1.0)
+    assert hit.t == pytest.approx(5.0) and hit.part == Part.BOTTOM
+
+
+def test_cylinder_between_bad_input():
+    with pytest.raises(ValueError, match="base and top must differ"):
+        intersect_cylinder_between([5, 0, 0], [-1, 0, 0], (1, 1, 1), (1, 1, 1))
+    with pytest.raises(ValueError, match="axis must be non-zero"):
+        Frame.along((0, 0, 0), (0, 0, 0))
+
+
+# ----------------------------------------------------------------------------------------
+# The candidates t1..t4, step by step
+
+
+def test_candidates_of_a_ray_through_side_and_cap():
+    # from (-2, 0, 0.75) towards +x and down: side at t = 1 and t = 3, caps at t = 3 (z=0)
+    c = cylinder_candidates([-2.0, 0.0, 0.75], [1.0, 0.0, -0.25])
+    np.testing.assert_array_equal(c.t, [1.0, 3.0, 3.0, -1.0])
+    np.testing.assert_array_equal(c.exists, [True, True, True, True])
+    np.testing.assert_array_equal(c.on_surface, [True, True, True, False])
+    np.testing.assert_array_equal(c.in_front, [True, True, True, False])
+    assert c.winner == 0
+
+
+def test_candidates_perpendicular_and_parallel():
+    perp = cylinder_candidates([3.0, 0.0, 0.5], [-1.0, 0.0, 0.0])
+    np.testing.assert_array_equal(perp.exists, [True, True, False, False])  # z_D = 0
+    assert perp.t[2] == perp.t[3] == math.inf and perp.winner == 0
+    par = cylinder_candidates([0.5, 0.0, -2.0], [0.0, 0.0, 1.0])
+    np.testing.assert_array_equal(par.exists, [False, False, True, True])  # a = 0
+    assert par.winner == 2
+    inside = cylinder_candidates([0.0, 0.0, 0.5], [0.0, 0.0, -1.0])
+    np.testing.assert_array_equal(inside.valid, [False, False, True, False])
+    assert inside.winner == 2
+
+
+def test_candidates_winner_is_the_five_step_answer():
+    rng = np.random.default_rng(4)
+    E = rng.normal(size=(2000, 3)) * 2
+    D = rng.normal(size=(2000, 3))
+    c = cylinder_candidates(E, D, 1.1, -0.3, 1.2, t_min=0.05)
+    for k in range(len(E)):
+        ref = intersect_cylinder_five_step(E[k], D[k], 1.1, -0.3, 1.2, t_min=0.05)
+        w = int(c.winner[k])
+        assert (w < 0) == (ref.part == Part.MISS)
+        if w >= 0:
+            assert c.t[k, w] == ref.t
+            assert ref.part == (Part.SIDE if w < 2 else Part(w))
