@@ -6,6 +6,10 @@ parts:
     numbered: true
     chapters:
       - file: chapters/pipeline
+  - caption: Ray tracing
+    numbered: true
+    chapters:
+      - file: chapters/raytracing/closed-cylinder
   - caption: Back matter
     chapters:
       - file: chapters/references

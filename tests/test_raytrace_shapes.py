@@ -206,3 +206,31 @@ def test_candidates_winner_is_the_five_step_answer():
         if w >= 0:
             assert c.t[k, w] == ref.t
             assert ref.part == (Part.SIDE if w < 2 else Part(w))
+
+
+# ----------------------------------------------------------------------------------------
+# The figures' helpers
+
+
+def test_t_leaving_the_view_box():
+    from advgraphics.raytrace.figures import t_leaving
+
+    assert t_leaving([0, 0, 0], [1, 0, 0], (-3, 3), (-1, 2)) == 3.0
+    assert t_leaving([0, 5, 0], [0, 0, -2], (-3, 3), (-1, 2)) == 0.5  # side view: x, z
+    assert t_leaving([0, 0, 0], [0, 1, 0], (-3, 3), (-1, 2)) == 0.0  # stands still in view
+    assert t_leaving([5, 0, 0], [1, 0, 0], (-3, 3), (-1, 2)) == 0.0  # starts outside
+    assert t_leaving([0, 0, 0], [0, 1, 0], (-3, 3), (-2, 2), view="top") == 2.0
+
+
+def test_draw_candidates_checks_its_input():
+    import matplotlib.pyplot as plt
+
+    from advgraphics.raytrace.figures import draw_candidates, draw_cylinder
+
+    fig, ax = plt.subplots()
+    with pytest.raises(ValueError, match="view must be one of"):
+        draw_cylinder(ax, view="front")
+    many = cylinder_candidates(np.zeros((2, 3)), np.ones((2, 3)))
+    with pytest.raises(ValueError, match="candidates of one ray"):
+        draw_candidates(ax, [0, 0, 0], [1, 1, 1], many)
+    plt.close(fig)
