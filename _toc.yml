@@ -9,6 +9,7 @@ parts:
   - caption: Ray tracing
     numbered: true
     chapters:
+      - file: chapters/raytracing/rays-and-quadrics
       - file: chapters/raytracing/closed-cylinder
   - caption: Back matter
     chapters:
