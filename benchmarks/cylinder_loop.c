@@ -2,7 +2,7 @@
  *
  * The same algorithm as advgraphics.raytrace.cylinder.intersect_cylinder (normalise the
  * direction; early rejection; the infinite solid cylinder's interval from the stable
- * quadratic with the closest-approach discriminant r^2 a - cross^2; the slab's interval
+ * quadratic with the closest-approach discriminant a (r - l)(r + l); the slab's interval
  * from the cap planes; enter at the later start, leave at the earlier end; t_min; the
  * outward normal), as a plain loop over rays. Built by
  * benchmarks/bench_raytrace.py with the system compiler (-O2, IEEE semantics kept) and
@@ -27,23 +27,27 @@ void intersect_cylinder_loop(long n, const double *E, const double *D, double r,
 
         /* early rejection: the line misses the infinite cylinder, or starts outside the
            slab and moves away from it */
-        const double a = dx * dx + dy * dy;
+        const double a = dx * dx + dy * dy, sa = sqrt(a);
         const double cross = ox * dy - oy * dx;
-        const double disc = r * r * a - cross * cross;
-        if (a > 0 ? disc < 0 : ox * ox + oy * oy > r * r) continue;
+        if (a > 0 ? fabs(cross) > r * sa : ox * ox + oy * oy > r * r) continue;
         if ((oz > zmax && dz >= 0) || (oz < zmin && dz <= 0)) continue;
 
         /* the infinite solid cylinder: [lo, hi] */
-        double lo = -INFINITY, hi = INFINITY, root = 0, aa = 1;
+        double lo = -INFINITY, hi = INFINITY, l_signed = 0, w = 0, sx = 0, sy = 0;
         if (a > 0) {
-            aa = a;
+            l_signed = cross / sa;
+            const double l = fabs(l_signed), w2 = (r - l) * (r + l);
+            w = sqrt(w2 > 0 ? w2 : 0);
+            const double root = sa * w;
             const double beta = dx * ox + dy * oy;
             const double c = ox * ox + oy * oy - r * r;
-            root = sqrt(disc);
             const double q = -(beta + copysign(root, beta));
-            const double ta = q / a, tb = q != 0 ? c / q : ta;
+            const double ta = q / a;
+            const double tb = fabs(q) < 1e-100 ? (copysign(root, beta) - beta) / a : c / q;
             lo = fmin(ta, tb);
             hi = fmax(ta, tb);
+            sx = dx / sa;
+            sy = dy / sa;
         }
         /* the slab: [s_in, s_out] */
         double s_in, s_out;
@@ -60,26 +64,26 @@ void intersect_cylinder_loop(long n, const double *E, const double *D, double r,
             cap_in = BOTTOM;
             cap_out = TOP;
         }
-        const double t_in = s_in > lo ? s_in : lo, t_exit = s_out < hi ? s_out : hi;
+        double t_in = s_in > lo ? s_in : lo, t_exit = s_out < hi ? s_out : hi;
         if (t_in > t_exit) continue;
+        /* (the library also clamps |t| > 1e200, out of reach, for extreme scales) */
         const double inv_len = 1.0 / len, T_in = t_in * inv_len, T_exit = t_exit * inv_len;
         int p;
         double h;
         if (T_in >= t_min) {
             t_out[i] = T_in;
             p = s_in > lo ? cap_in : SIDE;
-            h = -root / aa;
+            h = -w;
         } else if (T_exit >= t_min) {
             t_out[i] = T_exit;
             p = s_out < hi ? cap_out : SIDE;
-            h = root / aa;
+            h = w;
         } else {
             continue;
         }
         part_out[i] = (signed char)p;
         if (p == SIDE) {
-            const double k = cross / aa;
-            const double nx = k * dy + h * dx, ny = h * dy - k * dx;
+            const double nx = l_signed * sy + h * sx, ny = h * sy - l_signed * sx;
             const double inv_rho = 1.0 / sqrt(nx * nx + ny * ny);
             nrm[0] = nx * inv_rho;
             nrm[1] = ny * inv_rho;

@@ -430,3 +430,20 @@ def test_large_and_tiny_scales_raise_no_warning():
     hit = intersect_cylinder(E, D, 1e99, -1e-99, 1e99)
     assert not np.any(np.isnan(hit.t)) and not np.any(np.isnan(hit.normal))
     assert intersect_cylinder([3.0, 0.0, 0.5], [-1.0, 0.0, 1e-300]).part == Part.SIDE
+
+
+def test_library_exact_oracle_matches_the_tests_own():
+    rng = np.random.default_rng(9)
+    from advgraphics.raytrace.cylinder import intersect_cylinder_exact
+
+    for _ in range(100):
+        E, D = rng.normal(size=3) * 2, rng.normal(size=3)
+        mine, theirs = (
+            exact_hit(E, D, 1.1, -0.2, 0.9),
+            intersect_cylinder_exact(E, D, 1.1, -0.2, 0.9),
+        )
+        assert (mine is None) == (theirs is None)
+        if mine is not None:
+            assert mine[2] == theirs[2] and abs(mine[0] - theirs[0]) < 1e-50
+    with pytest.raises(ValueError, match="takes one ray"):
+        intersect_cylinder_exact(np.zeros((2, 3)), np.ones((2, 3)))

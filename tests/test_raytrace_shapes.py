@@ -111,7 +111,7 @@ def test_plane_cases():
     assert tilted.t == 2.0
     np.testing.assert_array_equal(tilted.normal, [1, 0, 0])
     assert intersect_plane([1, 0, 1e-300], [0, 0, -1e-20]).t == pytest.approx(1e-280)
-    assert intersect_plane([0, 0, 1e99], [1, 0, -1e-300]).part == Part.MISS  # beyond 1e300
+    assert intersect_plane([0, 0, 1e99], [1, 0, -1e-300]).part == Part.MISS  # beyond 1e200
 
 
 def test_plane_bad_input():
@@ -234,3 +234,43 @@ def test_draw_candidates_checks_its_input():
     with pytest.raises(ValueError, match="candidates of one ray"):
         draw_candidates(ax, [0, 0, 0], [1, 1, 1], many)
     plt.close(fig)
+
+
+# ----------------------------------------------------------------------------------------
+# Any valid scale: no warning (filterwarnings = error), no NaN, unit normals, t >= t_min
+
+scales = st.one_of(
+    st.floats(-1e100, 1e100),
+    st.floats(-1e-100, 1e-100),
+    st.floats(-4, 4),
+    st.floats(-1e-300, 1e-300),
+    st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5]),
+)
+any_vec = st.tuples(scales, scales, scales)
+any_dir = any_vec.filter(lambda v: 1e-200 <= float(np.dot(v, v)) < np.inf)
+any_radius = st.one_of(st.floats(1e-100, 1e100), st.sampled_from([1.0, 1e-3]))
+any_t_min = st.one_of(st.just(0.0), st.floats(0, 1e10))
+
+
+def check_valid_hit(hit, t_min):
+    assert not np.isnan(hit.t) and not np.any(np.isnan(hit.normal))
+    if hit.part != Part.MISS:
+        assert t_min <= hit.t < np.inf
+        assert abs(np.linalg.norm(hit.normal) - 1) < 1e-9
+
+
+@given(E=any_vec, D=any_dir, r=any_radius, zmin=scales, h=scales, t_min=any_t_min)
+def test_cylinder_at_any_scale(E, D, r, zmin, h, t_min):
+    zmax = zmin + abs(h)
+    if abs(zmax) <= 1e100:
+        check_valid_hit(intersect_cylinder(E, D, r, zmin, zmax, t_min), t_min)
+
+
+@given(E=any_vec, D=any_dir, C=any_vec, r=any_radius, t_min=any_t_min)
+def test_sphere_at_any_scale(E, D, C, r, t_min):
+    check_valid_hit(intersect_sphere(E, D, C, r, t_min), t_min)
+
+
+@given(E=any_vec, D=any_dir, Q=any_vec, N=any_dir, t_min=any_t_min)
+def test_plane_at_any_scale(E, D, Q, N, t_min):
+    check_valid_hit(intersect_plane(E, D, Q, N, t_min), t_min)

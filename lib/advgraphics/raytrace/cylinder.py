@@ -44,6 +44,7 @@ __all__ = [
     "cylinder_candidates",
     "cylinder_hits_unit",
     "intersect_cylinder",
+    "intersect_cylinder_exact",
     "intersect_cylinder_five_step",
 ]
 
@@ -55,6 +56,8 @@ CHUNK = 8192
 # beyond it the plane counts as "at infinity" (±inf). Coordinates are at most 1e100,
 # so no hit can be that far away, and the quotient can never overflow.
 _FAR = 1e300
+# Farther than this along a unit direction no hit can lie (coordinates <= 1e100).
+_REACH = 1e200
 
 
 def check_cylinder(radius: Any, zmin: Any, zmax: Any, t_min: Any) -> tuple[float, ...]:
@@ -121,15 +124,16 @@ def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
     *Infinite cylinder.* Substituting the ray gives a t² + 2β t + c = 0 with
     a = dx² + dy², β = dx ox + dy oy, c = ox² + oy² - r². The textbook discriminant
     β² - ac cancels catastrophically for far origins and thin cylinders. By Lagrange's
-    identity it equals r² a - ĉ² with ĉ = ox dy - oy dx, and ĉ² / a = l² is the squared
-    distance of the line from the axis at its closest approach: no large terms cancel
-    (the closest-approach form of Pharr, Jakob & Humphreys, *Physically Based
-    Rendering*, 4th ed., 6.3.2). The roots come from the stable pair
-    q = -(β + sign(β) √disc), t = q/a and t = c/q, which never subtracts near-equal
-    values. The side is crossed at the closest approach point ĉ/a (dy, -dx) ∓
-    (√disc / a)(dx, dy), which gives the radial normal without cancellation.
+    identity it equals r² a - ĉ² with ĉ = ox dy - oy dx, and l = |ĉ| / √a is the
+    distance of the line from the axis at its closest approach, so
+    β² - ac = a (r - l)(r + l): no large terms cancel (the closest-approach form of
+    Pharr, Jakob & Humphreys, *Physically Based Rendering*, 4th ed., 6.3.2). The roots
+    come from the stable pair q = -(β + sign(β) √disc), t = q/a and t = c/q, which never
+    subtracts near-equal values. The side is crossed at the closest approach point plus
+    or minus the half chord √(r² - l²) along the line, which gives the radial normal
+    without cancellation.
 
-    *Early rejection.* A line that misses the infinite cylinder (disc < 0) or starts
+    *Early rejection.* A line that misses the infinite cylinder (|ĉ| > r √a) or starts
     outside the slab and moves away from it cannot hit; such rays are dropped before
     any root, cap or normal is computed.
 
@@ -142,10 +146,10 @@ def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
     """
     r2 = r * r
     a = dx * dx + dy * dy
-    cross = ox * dy - oy * dx
-    disc = r2 * a - cross * cross
-    alive = disc >= 0
-    parallel = a == 0  # parallel to the axis: cross = 0, so disc = 0 above; decide by c
+    sa = np.sqrt(a)  # |(dx, dy)|
+    cross = ox * dy - oy * dx  # signed distance of the line from the axis, times sa
+    alive = np.abs(cross) <= r * sa  # the line meets the infinite cylinder
+    parallel = a == 0  # parallel to the axis: cross = 0 passes above; decide by c
     if parallel.any():
         alive[parallel] = (ox[parallel] ** 2 + oy[parallel] ** 2) <= r2
     # outside the slab and moving away from it (or along it)
@@ -159,25 +163,34 @@ def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
     if len(idx) == 0:
         return t_out, normal, part_out
     ox, oy, oz, dx, dy, dz = ox[idx], oy[idx], oz[idx], dx[idx], dy[idx], dz[idx]
-    a, cross, disc, inv_len = a[idx], cross[idx], disc[idx], inv_len[idx]
+    a, sa, cross, inv_len = a[idx], sa[idx], cross[idx], inv_len[idx]
 
     # --- the solid infinite cylinder: [lo, hi]
     parallel = a == 0
     any_parallel = parallel.any()
     if any_parallel:
         a[parallel] = 1.0  # their quadratic has no roots; [lo, hi] is set to all t below
+        sa[parallel] = 1.0
+    l_signed = cross / sa  # the line's closest approach to the axis, signed: |l| <= r
+    l = np.abs(l_signed)
+    # half chord in the xy-plane: √(r² - l²), as a product (no cancellation); >= 0 is
+    # only lost to rounding where |cross| <= r sa held by a hair
+    w = np.sqrt(np.maximum((r - l) * (r + l), 0.0))
+    root = sa * w  # √(β² - ac) = √(a (r² - l²))
     beta = dx * ox + dy * oy
     c = ox * ox + oy * oy - r2
-    root = np.sqrt(disc)
     q = -(beta + np.copysign(root, beta))
     t_a = q / a
-    zero_q = q == 0  # beta = 0 and disc = 0: a double root at t = 0, which t_a holds
-    any_zero_q = zero_q.any()
-    if any_zero_q:
-        q[zero_q] = 1.0
+    # c / q (|c| <= 2e200) could overflow where |q| < 1e-100 (beta and disc both ~0, or a
+    # parallel lane, whose roots are replaced below). There the other form of the same root,
+    # (-beta + sign(beta) root) / a, is bounded by |q| / a and loses nothing that matters.
+    tiny_q = np.abs(q) < 1e-100
+    any_tiny_q = tiny_q.any()
+    if any_tiny_q:
+        q[tiny_q] = 1.0
     t_b = c / q
-    if any_zero_q:
-        t_b[zero_q] = t_a[zero_q]
+    if any_tiny_q:
+        t_b[tiny_q] = (np.copysign(root[tiny_q], beta[tiny_q]) - beta[tiny_q]) / a[tiny_q]
     lo = np.minimum(t_a, t_b)
     hi = np.maximum(t_a, t_b)
     if any_parallel:
@@ -198,10 +211,15 @@ def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
     t_in = np.maximum(lo, s_in)
     t_exit = np.minimum(hi, s_out)
     crosses = t_in <= t_exit
+    # Every hit lies within 4e100 of its origin (coordinates are at most 1e100); values
+    # beyond _REACH only mean "out of reach" and become ±inf, so that the conversion to
+    # the caller's units (|D| >= 1e-100) cannot overflow.
+    t_in = np.where(t_in > _REACH, np.inf, np.maximum(t_in, -_REACH))
+    t_exit = np.where(t_exit > _REACH, np.inf, np.maximum(t_exit, -_REACH))
     T_in = t_in * inv_len  # the caller's units of t, before comparing with t_min
     T_exit = t_exit * inv_len
-    use_in = crosses & (T_in >= t_min)
-    use_exit = crosses & ~use_in & (T_exit >= t_min)  # origin inside, or t_min passed
+    use_in = crosses & (T_in >= t_min) & (T_in < np.inf)
+    use_exit = crosses & ~use_in & (T_exit >= t_min) & (T_exit < np.inf)  # origin inside
     found = use_in | use_exit
     t_out[idx] = np.where(use_in, T_in, np.where(use_exit, T_exit, np.inf))
 
@@ -211,12 +229,14 @@ def cylinder_hits_unit(ox, oy, oz, dx, dy, dz, inv_len, r, zmin, zmax, t_min):
     part[~found] = Part.MISS
     part_out[idx] = part
 
-    # --- outward normals: radial on the side, -z / +z on the caps
-    k = cross / a
-    half = root / a
-    h = np.where(use_in, -half, half)
-    nx = k * dy + h * dx
-    ny = h * dy - k * dx
+    # --- outward normals: radial on the side, -z / +z on the caps. The side point in the
+    # xy-plane is l_signed (sy, -sx) ∓ w (sx, sy) with s = (dx, dy) / sa (entry / exit):
+    # of length r, never rounded to zero, accurate however far the origin.
+    sx = dx / sa
+    sy = dy / sa
+    h = np.where(use_in, -w, w)
+    nx = l_signed * sy + h * sx
+    ny = h * sy - l_signed * sx
     on_side = part == Part.SIDE
     inv_rho = np.where(on_side, 1.0 / np.sqrt(np.where(on_side, nx * nx + ny * ny, 1.0)), 0.0)
     normal[0, idx] = nx * inv_rho
@@ -487,3 +507,56 @@ def cylinder_candidates(
         in_front.reshape((*shape, 4)),
         winner.reshape(shape),
     )
+
+
+def intersect_cylinder_exact(
+    E: Any,
+    D: Any,
+    radius: float = 1.0,
+    zmin: float = 0.0,
+    zmax: float = 1.0,
+    t_min: float = 0.0,
+    *,
+    digits: int = 60,
+) -> tuple[Any, tuple[Any, Any, Any], Part] | None:
+    """One ray by the five steps in ``digits``-digit arithmetic (mpmath): a slow oracle.
+
+    The float inputs are taken exactly (every float is a rational number), so the result
+    is the true answer for the given floats to about ``digits`` digits: the reference
+    against which the numerics chapter measures the float versions.
+
+    Returns
+    -------
+    (t, point, part) or None
+        ``t`` and the coordinates of ``point`` as ``mpmath.mpf``; None for a miss.
+    """
+    import mpmath
+
+    r, z0, z1, tm = check_cylinder(radius, zmin, zmax, t_min)
+    E_, D_, shape = as_rays(E, D)
+    if shape != ():
+        raise ValueError(f"the exact version takes one ray, shape (3,), got {shape} rays")
+    with mpmath.workdps(digits):
+        xE, yE, zE = (mpmath.mpf(float(v)) for v in E_[0])
+        xD, yD, zD = (mpmath.mpf(float(v)) for v in D_[0])
+        r, z0, z1, tm = (mpmath.mpf(v) for v in (r, z0, z1, tm))
+        found = []
+        a = xD**2 + yD**2
+        b = 2 * (xE * xD + yE * yD)
+        c = xE**2 + yE**2 - r**2
+        if a != 0 and b**2 - 4 * a * c >= 0:
+            s = mpmath.sqrt(b**2 - 4 * a * c)
+            for ti in ((-b - s) / (2 * a), (-b + s) / (2 * a)):
+                if z0 <= zE + ti * zD <= z1:
+                    found.append((ti, Part.SIDE))
+        if zD != 0:
+            caps = ((z0, Part.BOTTOM), (z1, Part.TOP))
+            for z_cap, cap in caps if zD > 0 else caps[::-1]:
+                ti = (z_cap - zE) / zD
+                if (xE + ti * xD) ** 2 + (yE + ti * yD) ** 2 <= r**2:
+                    found.append((ti, cap))
+        found = [(ti, p) for ti, p in found if ti >= tm]
+        if not found:
+            return None
+        ti, part = min(found, key=lambda tp: tp[0])
+        return ti, (xE + ti * xD, yE + ti * yD, zE + ti * zD), part

@@ -35,7 +35,7 @@ def intersect_plane(
     Hit
         t = (Q - E)·n / (D·n) where that is >= t_min; a miss for rays parallel to the
         plane (D·n = 0: no division), even one lying in it, and for crossings farther
-        than 1e300 along the unit direction. ``normal`` is n / |n| on
+        than 1e200 along the unit direction. ``normal`` is n / |n| on
         both sides (the plane has no inside); ``part`` is ``Part.SIDE`` or ``MISS``.
 
     Raises
@@ -54,9 +54,10 @@ def intersect_plane(
     length = np.linalg.norm(D, axis=-1)
     dn = (D / length[:, None]) @ n  # cosine of the angle to the normal
     height = (Q - E) @ n
-    # Parallel rays (dn = 0) and crossings farther than 1e300 along the unit direction
-    # (past every representable scene) are misses; the quotient never overflows.
-    crosses = np.abs(height) < np.abs(dn) * 1e300
+    # Parallel rays (dn = 0) and crossings farther than 1e200 along the unit direction
+    # (past every scene of coordinates <= 1e100) are misses: no quotient, nor its
+    # conversion to the caller's units (|D| >= 1e-100), can overflow.
+    crosses = np.abs(height) < np.abs(dn) * 1e200
     t_unit = np.divide(height, dn, out=np.full_like(dn, np.inf), where=crosses)
     t = t_unit / length
     found = crosses & (t >= tm)

@@ -64,12 +64,18 @@ def intersect_sphere(
     root = np.sqrt(np.where(meets, disc, 0.0))  # disc < 0 lanes are misses, discarded
     c = np.einsum("ij,ij->i", o, o) - r * r
     q = -(beta + np.copysign(root, beta))
-    # q = 0 only for a double root at t = 0 (beta = 0, disc = 0) or a discarded lane
-    t_b = np.divide(c, q, out=q.copy(), where=q != 0)
+    # c / q (|c| <= 3e200) could overflow where |q| < 1e-100 (beta and disc both ~0);
+    # there the other form of the same root, -beta + sign(beta) root, is bounded by |q|.
+    tiny_q = np.abs(q) < 1e-100
+    t_b = np.divide(c, q, out=np.copysign(root, beta) - beta, where=~tiny_q)
     lo, hi = np.minimum(q, t_b), np.maximum(q, t_b)
+    # Hits lie within 4e100 of the origin; farther values mean "out of reach" (±inf), so
+    # the conversion to the caller's units (|D| >= 1e-100) cannot overflow.
+    lo = np.where(lo > 1e200, np.inf, np.maximum(lo, -1e200))
+    hi = np.where(hi > 1e200, np.inf, np.maximum(hi, -1e200))
     T_lo, T_hi = lo / length, hi / length
-    use_lo = meets & (T_lo >= tm)
-    use_hi = meets & ~use_lo & (T_hi >= tm)
+    use_lo = meets & (T_lo >= tm) & (T_lo < np.inf)
+    use_hi = meets & ~use_lo & (T_hi >= tm) & (T_hi < np.inf)
     t = np.where(use_lo, T_lo, np.where(use_hi, T_hi, np.inf))
     found = use_lo | use_hi
     # the hit relative to the centre: v -/+ root d, of length r (no cancellation)
