@@ -11,6 +11,7 @@ parts:
     chapters:
       - file: chapters/raytracing/rays-and-quadrics
       - file: chapters/raytracing/closed-cylinder
+      - file: chapters/raytracing/numerics
   - caption: Back matter
     chapters:
       - file: chapters/references
