@@ -12,6 +12,7 @@ parts:
       - file: chapters/raytracing/rays-and-quadrics
       - file: chapters/raytracing/closed-cylinder
       - file: chapters/raytracing/numerics
+      - file: chapters/raytracing/renderer
   - caption: Back matter
     chapters:
       - file: chapters/references
