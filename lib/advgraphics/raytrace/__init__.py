@@ -13,6 +13,10 @@ Modules, one concept each:
   shapes of the renderer's scenes.
 - :mod:`~advgraphics.raytrace.transform` -- cylinders with any axis and position.
 - :mod:`~advgraphics.raytrace.renderer` -- pinhole camera, Lambert + Phong, shadows.
+- :mod:`~advgraphics.raytrace.quadratic` -- textbook and stable roots of a quadratic.
+- :mod:`~advgraphics.raytrace.accuracy` -- measuring float results against exact arithmetic.
+- :mod:`~advgraphics.raytrace.figures` -- side and top views of rays, the cylinder and the
+  candidates t1..t4, in the book's style.
 """
 
 from advgraphics.raytrace.cylinder import (
