@@ -297,7 +297,7 @@ def intersect_cylinder(
 
     References
     ----------
-    Exam algorithm: Cambridge Advanced Graphics, Paper 9 Question 6 (d). Stable
+    Exam algorithm: the Advanced Graphics exam, Paper 9 Question 6 (d). Stable
     intersection: Pharr, Jakob & Humphreys, *Physically Based Rendering*, 4th ed., 6.3.
     """
     r, z0, z1, tm = check_cylinder(radius, zmin, zmax, t_min)
@@ -361,7 +361,7 @@ def intersect_cylinder_five_step(
     -----
     Exact in exact arithmetic; in floating point the textbook root and b² - 4ac lose
     digits for far origins, thin cylinders and origins near the surface (see the
-    numerics chapter). Cambridge Advanced Graphics, Paper 9 Question 6 (d).
+    numerics chapter). the Advanced Graphics exam, Paper 9 Question 6 (d).
     """
     r, z0, z1, tm = check_cylinder(radius, zmin, zmax, t_min)
     E_, D_, shape = as_rays(E, D)
