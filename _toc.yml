@@ -12,6 +12,13 @@ parts:
       - file: chapters/bsplines/basis-functions
       - file: chapters/bsplines/curves
       - file: chapters/bsplines/nurbs
+  - caption: Ray tracing
+    numbered: true
+    chapters:
+      - file: chapters/raytracing/rays-and-quadrics
+      - file: chapters/raytracing/closed-cylinder
+      - file: chapters/raytracing/numerics
+      - file: chapters/raytracing/renderer
   - caption: Back matter
     chapters:
       - file: chapters/references
