@@ -6,6 +6,12 @@ parts:
     numbered: true
     chapters:
       - file: chapters/pipeline
+  - caption: Subdivision
+    numbered: true
+    chapters:
+      - file: chapters/subdivision/curves
+      - file: chapters/subdivision/comparison
+      - file: chapters/subdivision/surfaces
   - caption: Back matter
     chapters:
       - file: chapters/references
