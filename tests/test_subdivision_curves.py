@@ -25,8 +25,10 @@ from advgraphics.subdivision import (
     limit_points,
     limit_tangents,
     local_subdivision_matrix,
+    refinement_mask,
     subdivision_matrix,
     tangent_mask,
+    two_scale_relation,
 )
 from advgraphics.subdivision.curves import W_C1_BOUND
 
@@ -379,6 +381,8 @@ def test_point_counts(n, closed, degree, levels):
         (lambda: limit_points(polygon(3), 3), "needs at least 4"),
         (lambda: greville_parameters(3, 3), "too few points"),
         (lambda: greville_parameters(5, 0), "degree must be at least 1"),
+        (lambda: refinement_mask(0), "degree must be at least 1"),
+        (lambda: two_scale_relation(0), "degree must be at least 1"),
     ],
 )
 def test_bad_input_raises_value_error(call, message):

@@ -18,8 +18,10 @@ from advgraphics.subdivision.curves import (
     limit_points,
     limit_tangents,
     local_subdivision_matrix,
+    refinement_mask,
     subdivision_matrix,
     tangent_mask,
+    two_scale_relation,
 )
 from advgraphics.subdivision.doo_sabin import doo_sabin
 from advgraphics.subdivision.loop import loop, loop_limit
@@ -40,6 +42,8 @@ __all__ = [
     "local_subdivision_matrix",
     "loop",
     "loop_limit",
+    "refinement_mask",
     "subdivision_matrix",
     "tangent_mask",
+    "two_scale_relation",
 ]

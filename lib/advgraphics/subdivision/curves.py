@@ -39,8 +39,10 @@ __all__ = [
     "limit_points",
     "limit_tangents",
     "local_subdivision_matrix",
+    "refinement_mask",
     "subdivision_matrix",
     "tangent_mask",
+    "two_scale_relation",
 ]
 
 #: The 4-point scheme is C1 exactly for 0 < w < W_C1_BOUND (Dyn, Levin & Gregory 1987).
@@ -308,6 +310,76 @@ def four_point(points: Any, levels: int = 1, w: float = 1 / 16, closed: bool = F
 # ---------------------------------------------------------------------------
 # Exact subdivision matrices and limit masks (sympy)
 # ---------------------------------------------------------------------------
+
+
+def refinement_mask(degree: int) -> list[sp.Rational]:
+    """The two-scale (refinement) coefficients of the uniform B-spline of degree d.
+
+    :math:`N(t) = \\sum_{k=0}^{d+1} m_k N(2t - k)` with :math:`m_k = \\binom{d+1}{k} / 2^d`:
+    (1, 3, 3, 1)/4 for the quadratic (Chaikin's masks (3/4, 1/4) are its even and odd
+    entries), (1, 4, 6, 4, 1)/8 for the cubic (the rules (1, 6, 1)/8 and (4, 4)/8).
+    Lane & Riesenfeld (1980): d rounds of averaging after doubling multiply by
+    :math:`((1 + z)/2)^d (1 + z)`.
+    """
+    degree = check_count(degree, "degree")
+    if degree < 1:
+        raise ValueError(f"degree must be at least 1, got {degree}")
+    return [sp.Rational(sp.binomial(degree + 1, k), 2**degree) for k in range(degree + 2)]
+
+
+def _branch_at(expr: sp.Expr, t: sp.Symbol, point: sp.Rational) -> sp.Expr:
+    """The polynomial piece of a (folded) Piecewise that holds at ``point``."""
+    if not isinstance(expr, sp.Piecewise):
+        return expr
+    for value, condition in expr.args:
+        if bool(condition.subs(t, point)):
+            return value
+    raise ValueError(
+        f"no branch holds at t = {point}"
+    )  # pragma: no cover - Piecewise ends with True
+
+
+def two_scale_relation(degree: int, mask: Any = None, t: sp.Symbol | None = None):
+    """Check :math:`N(t) = \\sum_k m_k N(2t - k)` piece by piece, exactly (sympy).
+
+    N is the uniform B-spline of degree d on the knots 0, 1, ..., d + 1, built by
+    :func:`advgraphics.symbolic.basis_piecewise` (the lectures' N_{1,d+1}). Both
+    sides are polynomials on every half-unit interval [j/2, (j+1)/2); the relation
+    holds if and only if the two polynomials agree on every one of them.
+
+    Parameters
+    ----------
+    degree : int
+        ``>= 1``.
+    mask : sequence, optional
+        Coefficients to test (default :func:`refinement_mask`); a wrong mask gives
+        non-zero differences.
+    t : sympy.Symbol, optional
+
+    Returns
+    -------
+    list of (a, b, left, right)
+        For each interval [a, b): the polynomial piece of N(t) and of the sum,
+        expanded. The relation holds iff ``left == right`` on every row.
+    """
+    from advgraphics.symbolic import basis_piecewise  # the B-spline part of the library
+
+    degree = check_count(degree, "degree")
+    if degree < 1:
+        raise ValueError(f"degree must be at least 1, got {degree}")
+    t = sp.Symbol("t") if t is None else t
+    masks = refinement_mask(degree) if mask is None else [sp.nsimplify(m) for m in mask]
+    N = basis_piecewise(list(range(degree + 2)), 0, degree, t)
+    halves = [N.subs(t, 2 * t - k) for k in range(len(masks))]
+    rows = []
+    for j in range(2 * (degree + 1)):
+        a, b = sp.Rational(j, 2), sp.Rational(j + 1, 2)
+        mid = (a + b) / 2
+        # Pick each term's polynomial piece separately (folding the whole sum into one
+        # Piecewise grows exponentially with the degree).
+        right = sum(m * _branch_at(h, t, mid) for m, h in zip(masks, halves, strict=True))
+        rows.append((a, b, sp.expand(_branch_at(N, t, mid)), sp.expand(right)))
+    return rows
 
 
 def _exact_identity(n: int) -> np.ndarray:
