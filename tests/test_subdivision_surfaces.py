@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
 from scipy.interpolate import BSpline
 
 from advgraphics.subdivision import (
@@ -428,3 +431,28 @@ def test_bad_levels(scheme):
         scheme(V, F, -1)
     with pytest.raises(TypeError, match="levels must be an integer"):
         scheme(V, F, 1.5)
+
+
+# --- laws, on random vertex positions -------------------------------------------------------------
+
+SCHEMES = {
+    "catmull_clark": (catmull_clark, cube()[1]),
+    "loop": (loop, octahedron()[1]),
+    "doo_sabin": (doo_sabin, cube()[1]),
+}
+
+
+@settings(max_examples=40)
+@given(
+    name=st.sampled_from(sorted(SCHEMES)),
+    V=arrays(np.float64, (8, 3), elements=st.floats(-5, 5)),
+    A=arrays(np.float64, (3, 3), elements=st.floats(-2, 2)),
+    b=arrays(np.float64, (3,), elements=st.floats(-5, 5)),
+)
+def test_affine_invariance_and_bounding_box(name, V, A, b):
+    """Every new vertex is an affine (indeed convex) combination of old ones."""
+    scheme, F = SCHEMES[name]
+    V = V[: int(np.max(F)) + 1]
+    new = scheme(V, F, 2)[0]
+    np.testing.assert_allclose(scheme(V @ A.T + b, F, 2)[0], new @ A.T + b, atol=1e-9)
+    assert np.all(new >= V.min(axis=0) - 1e-9) and np.all(new <= V.max(axis=0) + 1e-9)

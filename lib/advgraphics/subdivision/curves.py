@@ -167,7 +167,7 @@ def lane_riesenfeld(points: Any, degree: int, levels: int = 1, closed: bool = Fa
     """Lane–Riesenfeld subdivision of any degree: uniform B-spline refinement.
 
     One level doubles every control point and then replaces the sequence by the
-    midpoints of neighbours, ``degree`` times (Lane & Riesenfeld 1980, Algorithm 1).
+    midpoints of neighbours, ``degree`` times (Lane & Riesenfeld 1980).
     Degree 1 inserts edge midpoints (the polygon itself is the limit), degree 2 is
     Chaikin's (3/4, 1/4), degree 3 gives the cubic B-spline rules
 
