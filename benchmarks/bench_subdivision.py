@@ -18,6 +18,7 @@ import tracemalloc
 
 import numpy as np
 
+from advgraphics.bspline import periodic
 from advgraphics.subdivision import catmull_clark, chaikin, lane_riesenfeld
 from advgraphics.subdivision.meshes import cube
 
@@ -55,21 +56,10 @@ def peak_bytes(fn) -> tuple[int, int]:
 
 
 def bspline_evaluator(P: np.ndarray, degree: int, m: int):
-    """Evaluate the closed B-spline of P at m parameters (the library's, else scipy's)."""
-    n = len(P)
-    t = np.linspace(degree, n + degree, m, endpoint=False)
-    coeffs = P[np.arange(n + degree) % n]
-    knots = np.arange(n + 2 * degree + 1, dtype=float)
-    try:
-        from advgraphics.bspline import BSplineCurve
-
-        curve = BSplineCurve(coeffs, knots, degree)
-        return "advgraphics.bspline", lambda: curve(t)
-    except ImportError:
-        from scipy.interpolate import BSpline
-
-        curve = BSpline(knots, coeffs, degree)
-        return "scipy BSpline", lambda: curve(t)
+    """Evaluate the closed uniform B-spline of P (advgraphics.bspline.periodic) at m parameters."""
+    curve = periodic(P, degree)
+    u = np.linspace(0, len(P), m, endpoint=False)
+    return "advgraphics.bspline", lambda: curve(u)
 
 
 def main() -> int:
