@@ -10,9 +10,8 @@ BIN    := $(abspath $(VENV))/bin
 PY     := $(BIN)/python
 STAMP  := $(VENV)/.installed
 
-# Everything below runs the .venv's tools; no plotting window ever opens.
+# Everything below runs the .venv's tools. (No MPLBACKEND here: kernels must keep their inline backend.)
 export PATH := $(BIN):$(PATH)
-export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 NOTEBOOKS = $(shell find chapters -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
@@ -27,9 +26,9 @@ setup: $(STAMP)  ## create .venv and install the pinned environment and the libr
 
 $(STAMP): requirements.txt pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade "pip>=24"
-	$(PY) -m pip install --quiet -r requirements.txt
-	$(PY) -m pip install --quiet --no-deps --editable .
+	$(PY) -m pip install --quiet --quiet --upgrade "pip>=24"
+	$(PY) -m pip install --quiet --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --quiet --no-deps --editable .
 	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
 	@touch $@
 
