@@ -71,9 +71,8 @@ def _as_polygon(points: Any, minimum: int, closed: bool, scheme: str) -> np.ndar
 
 def _chaikin_step(p: np.ndarray, closed: bool, keep_ends: bool) -> np.ndarray:
     """One level of Chaikin: each edge (P_i, P_i+1) -> 3/4 P_i + 1/4 P_i+1, 1/4 P_i + 3/4 P_i+1."""
-    a = p
-    b = np.roll(p, -1, axis=0) if closed else p[1:]
-    a = a if closed else p[:-1]
+    a = p if closed else p[:-1]  # edge starts
+    b = np.roll(p, -1, axis=0) if closed else p[1:]  # edge ends
     out = np.empty((2 * len(a), p.shape[1]), dtype=p.dtype)
     out[0::2] = 0.75 * a + 0.25 * b
     out[1::2] = 0.25 * a + 0.75 * b
