@@ -12,6 +12,12 @@ parts:
       - file: chapters/bsplines/basis-functions
       - file: chapters/bsplines/curves
       - file: chapters/bsplines/nurbs
+  - caption: Subdivision
+    numbered: true
+    chapters:
+      - file: chapters/subdivision/curves
+      - file: chapters/subdivision/comparison
+      - file: chapters/subdivision/surfaces
   - caption: Ray tracing
     numbered: true
     chapters:
