@@ -3,3 +3,5 @@
 # of a traceback through the library's internals with this machine's paths in it.
 c = get_config()  # noqa: F821 -- provided by IPython when it loads this file
 c.InteractiveShell.xmode = "Minimal"
+# No history database: kernels run side by side (nbval -n 2) and keep nothing between runs.
+c.HistoryManager.enabled = False
