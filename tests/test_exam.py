@@ -1,0 +1,347 @@
+"""Tests of advgraphics.exam: the self-check helpers for the exam question.
+
+The basis functions written by hand here are built from the lecture's own formulas
+(the model answer's N_{1,3}, the cubic's 1/6 pieces), not from the library; the
+cylinder catalogue is checked against the exact reference, against
+advgraphics.raytrace and against dense sampling along each ray.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from advgraphics import exam, raytrace
+from advgraphics.exam import (
+    DETAILS,
+    EDGE_CASES,
+    MISTAKES,
+    T_TOLERANCE,
+    AnswerError,
+    check_cylinder_algorithm,
+    cylinder_hit_exact,
+    five_step_algorithm,
+    parse_answer,
+    random_cylinder_cases,
+)
+
+t, u = sp.symbols("t u")
+HALF = sp.Rational(1, 2)
+SIXTH = sp.Rational(1, 6)
+
+
+def interval(expr, lo, hi, var=t):
+    return sp.Piecewise((expr, (var >= lo) & (var < hi)), (0, True))
+
+
+def n13_model_answer(var=t, factor=HALF):
+    """The model answer's N_{1,3} on [0, 1, 2, 3], piece by piece, with a given factor."""
+    return sp.Piecewise(
+        (factor * var**2, (var >= 0) & (var < 1)),
+        (factor * var * (2 - var) + factor * (3 - var) * (var - 1), (var >= 1) & (var < 2)),
+        (factor * (3 - var) ** 2, (var >= 2) & (var < 3)),
+        (0, True),
+    )
+
+
+# --------------------------------------------------------------------------------------
+# parse_answer
+# --------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("1/2*t^2", t**2 / 2),
+        ("t**2/2", t**2 / 2),
+        ("0.1*t", t / 10),  # decimals are read exactly
+        ("Rational(1, 6)*(3 - t)**2", (3 - t) ** 2 / 6),
+        ("-(2*t**2 - 6*t + 3)/2", -(2 * t**2 - 6 * t + 3) / 2),
+    ],
+)
+def test_parse_answer_reads_exactly(text, expected):
+    assert sp.expand(parse_answer(text) - expected) == 0
+
+
+def test_parse_answer_reads_piecewise_and_chained_comparisons():
+    got = parse_answer("Piecewise((t**2/2, 0 <= t < 1), (0, True))")
+    assert got == sp.Piecewise((t**2 / 2, (t >= 0) & (t < 1)), (0, True))
+    assert parse_answer("(t >= 1) & (t < 2) | ~(t > 5)") == sp.Or(
+        sp.And(t >= 1, t < 2), sp.Not(t > 5)
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("2t", r"products with \*"),
+        ("(3 - t)(t - 1)", r"a product needs \*"),
+        ("t(t - 1)", r"product needs \*"),
+        ("__import__('os')", r"__import__\(\.\.\.\) is not allowed"),
+        ("t.__class__", "not allowed"),
+        ("lambda: 1", "not allowed"),
+        ("[1, 2]", "not allowed"),
+        ("'abc'", "not a number"),
+        ("sin(t)", r"sin\(\.\.\.\) is not allowed"),
+        ("t**(1/2)", "exponents must be whole numbers"),
+        ("2**20**20", "exponents must be whole numbers"),
+        ("((t + 1)**20)**20", "degree exceeds"),
+        ("(((10**20)**20)**20)**20", "too large"),
+        ("t" + "+t" * 1500, "longer than"),
+        ("+".join(["t"] * 300), "too long to check"),
+        ("   ", "empty"),
+        ("Piecewise", "must be called"),
+        ("Piecewise((t, t < 1), evaluate=False)", "no keyword arguments"),
+        ("t < 1 in t", "not allowed"),
+    ],
+)
+def test_parse_answer_rejects_with_a_reason(text, message):
+    with pytest.raises(AnswerError, match=message):
+        parse_answer(text)
+
+
+def test_parse_answer_rejects_non_strings():
+    with pytest.raises(AnswerError, match="expected a string"):
+        parse_answer(12)
+
+
+def test_parse_answer_never_executes_code(tmp_path: Path):
+    marker = tmp_path / "pwned"
+    attacks = [
+        f"__import__('os').system('touch {marker}')",
+        f"open('{marker}', 'w')",
+        "().__class__.__bases__[0].__subclasses__()",
+        f"Piecewise((__import__('os').system('touch {marker}'), True))",
+    ]
+    for text in attacks:
+        with pytest.raises(AnswerError):
+            parse_answer(text)
+    assert not marker.exists()
+
+
+# --------------------------------------------------------------------------------------
+# The exact cylinder reference
+# --------------------------------------------------------------------------------------
+
+
+def _raytrace_t(case):
+    hit = raytrace.intersect_cylinder(
+        np.array(case.origin), np.array(case.direction), case.radius, case.zmin, case.zmax
+    )
+    t_hit = float(hit.t)
+    return None if math.isinf(t_hit) else t_hit
+
+
+@pytest.mark.parametrize("case", EDGE_CASES, ids=lambda c: f"{c.detail}: {c.description}")
+def test_catalogue_answers_match_the_exact_reference(case):
+    assert case.detail in DETAILS
+    assert (
+        cylinder_hit_exact(case.origin, case.direction, case.radius, case.zmin, case.zmax)
+        == case.expected
+    )
+
+
+@pytest.mark.parametrize("case", EDGE_CASES, ids=lambda c: f"{c.detail}: {c.description}")
+def test_catalogue_answers_match_raytrace(case):
+    got = _raytrace_t(case)
+    assert exam._close_or_both_none(got, case.expected, T_TOLERANCE)
+
+
+def test_every_detail_has_edge_cases():
+    assert {c.detail for c in EDGE_CASES} == set(DETAILS) - {"general"}
+    assert set(MISTAKES) == set(DETAILS) - {"general"}
+
+
+def _dense_first_hit(case, samples=400_001):
+    """The first t >= 0 where the ray crosses the closed solid's boundary, by sampling."""
+    E, D = np.array(case.origin), np.array(case.direction)
+    t_max = 20.0 / np.linalg.norm(D)
+    ts = np.linspace(0.0, t_max, samples)
+    P = E + ts[:, None] * D
+    solid = (
+        (P[:, 0] ** 2 + P[:, 1] ** 2 <= case.radius**2)
+        & (P[:, 2] >= case.zmin)
+        & (P[:, 2] <= case.zmax)
+    )
+    # From outside, the first sample inside; from inside, the first sample outside.
+    change = np.nonzero(solid != solid[0])[0]
+    return (ts[change[0]] if change.size else None), ts[1]
+
+
+def test_exact_reference_agrees_with_dense_sampling():
+    for case in random_cylinder_cases(7, 40):
+        sampled, step = _dense_first_hit(case)
+        if case.expected is None:
+            assert sampled is None
+        else:
+            assert sampled is not None and abs(sampled - case.expected) <= 2 * step
+
+
+def test_exact_reference_agrees_with_raytrace_on_random_rays():
+    cases = random_cylinder_cases(11, 200)
+    assert sum(c.expected is None for c in cases) >= 10  # misses are represented too
+    for case in cases:
+        assert exam._close_or_both_none(_raytrace_t(case), case.expected, T_TOLERANCE)
+
+
+def test_exact_reference_decides_rim_and_tangent_exactly():
+    # (1 + 2^-52)^2 > 1: an origin just outside the radius, moving parallel to the axis
+    assert cylinder_hit_exact((1 + 2**-52, 0, 3), (0, 0, -1)) is None
+    assert cylinder_hit_exact((1, 0, 3), (0, 0, -1)) == 2.0
+    # irrational root sqrt(2) - 1 from (-1, -1, .5) along (1, 1, 0)/..: x = -1 + s, ...
+    t_hit = cylinder_hit_exact((-2, 0, 0.5), (1, 0.5, 0))
+    a, b, c = 1.25, -4.0, 3.0
+    assert t_hit == pytest.approx((-b - math.sqrt(b * b - 4 * a * c)) / (2 * a), rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (((0, 0, 0), (0, 0, 0)), "zero vector"),
+        (((0, 0, 0), (1, 0, 0), -1.0), "radius must be > 0"),
+        (((0, 0, 0), (1, 0, 0), 1.0, 2.0, 1.0), "zmin must not exceed zmax"),
+        (((0, 0), (1, 0, 0)), "origin must have 3 components"),
+        (((0, 0, math.inf), (1, 0, 0)), "origin must be finite"),
+    ],
+)
+def test_exact_reference_bad_input(args, message):
+    with pytest.raises(ValueError, match=message):
+        cylinder_hit_exact(*args)
+
+
+def test_random_cases_are_seeded_and_validated():
+    assert random_cylinder_cases(3, 5) == random_cylinder_cases(3, 5)
+    assert random_cylinder_cases(3, 5) != random_cylinder_cases(4, 5)
+    with pytest.raises(TypeError, match="seed must be an integer"):
+        random_cylinder_cases(1.5)
+    with pytest.raises(ValueError, match="n must be at least 1"):
+        random_cylinder_cases(1, 0)
+
+
+# --------------------------------------------------------------------------------------
+# check_cylinder_algorithm
+# --------------------------------------------------------------------------------------
+
+
+def test_model_algorithm_passes():
+    result = check_cylinder_algorithm(five_step_algorithm)
+    assert result, str(result)
+    assert str(result).startswith("All 65 cases right (17 edge cases, 48 random rays")
+    assert "1e-09" in str(result)
+
+
+def test_raytrace_passes():
+    def via_library(E, D, radius, zmin, zmax):
+        hit = raytrace.intersect_cylinder(np.array(E), np.array(D), radius, zmin, zmax)
+        return None if hit.part == raytrace.Part.MISS else float(hit.t)
+
+    assert check_cylinder_algorithm(via_library)
+    assert check_cylinder_algorithm(lambda *a: float(raytrace.intersect_cylinder(*a).t))  # inf
+
+
+@pytest.mark.parametrize("mistake", sorted(MISTAKES))
+def test_each_mistake_is_caught_and_named(mistake):
+    def wrong(E, D, radius, zmin, zmax):
+        return five_step_algorithm(E, D, radius, zmin, zmax, mistake=mistake)
+
+    result = check_cylinder_algorithm(wrong)
+    assert not result
+    assert mistake in result.missed_details
+    text = str(result)
+    assert DETAILS[mistake] in text
+    first = next(r for r in result.failures if r.case.detail == mistake)
+    assert first.case.ray_text() in text
+
+
+def test_mistakes_that_touch_one_detail_only():
+    for mistake in ("zd-zero", "parallel", "rim", "tangent", "t-zero"):
+        result = check_cylinder_algorithm(lambda *a, m=mistake: five_step_algorithm(*a, mistake=m))
+        assert result.missed_details == (mistake,)
+
+
+def test_division_by_zero_is_reported_as_raised():
+    result = check_cylinder_algorithm(lambda *a: five_step_algorithm(*a, mistake="zd-zero"))
+    assert "raised ZeroDivisionError" in str(result)
+
+
+def test_numpy_warnings_fail_the_case_and_do_not_escape():
+    def numpy_version(E, D, radius, zmin, zmax):
+        E, D = np.asarray(E), np.asarray(D)
+        t3 = (zmin - E[2]) / D[2]  # numpy: inf with a RuntimeWarning when z_D = 0
+        del t3
+        return five_step_algorithm(E, D, radius, zmin, zmax)
+
+    result = check_cylinder_algorithm(numpy_version)  # filterwarnings = error would raise
+    assert not result
+    assert result.missed_details == ("zd-zero",)
+    assert "RuntimeWarning" in str(result)
+
+
+class _Weird:
+    def __float__(self):
+        raise RuntimeError("no")
+
+
+@pytest.mark.parametrize(
+    ("returned", "message"),
+    [
+        ("1.0", "expected a single number"),
+        ([1.0], "expected a single number"),
+        (np.array([1.0]), "expected a single number"),
+        (True, "return the distance t"),
+        (math.nan, "NaN"),
+        (-math.inf, "expected a finite t"),
+        (1 + 2j, "not a real number"),
+        (_Weird(), "cannot be read"),
+        (sp.Symbol("t"), "not a real number"),
+    ],
+)
+def test_nonsense_return_values_fail_without_crashing(returned, message):
+    result = check_cylinder_algorithm(lambda *a: returned)
+    assert not result
+    assert message in str(result)
+
+
+def test_exceptions_in_the_function_fail_the_case():
+    def raises(*a):
+        raise KeyError("boom")
+
+    result = check_cylinder_algorithm(raises)
+    assert not result and "raised KeyError" in str(result)
+    assert len(result.failures) == len(result.results)
+    assert not check_cylinder_algorithm(lambda E: 1.0)  # wrong signature: TypeError each case
+    assert not check_cylinder_algorithm(lambda *a: 1 / 0)
+
+
+def test_numbers_of_other_types_are_accepted():
+    assert check_cylinder_algorithm(
+        lambda *a: np.float32(five_step_algorithm(*a) or math.inf)
+    ).results
+    assert check_cylinder_algorithm(
+        lambda *a: (lambda v: None if v is None else np.float64(v))(five_step_algorithm(*a))
+    )
+
+
+def test_mutating_the_inputs_does_not_disturb_other_cases():
+    def mutating(E, D, radius, zmin, zmax):
+        value = five_step_algorithm(E, D, radius, zmin, zmax)
+        E[0] = D[0] = 99.0
+        return value
+
+    assert check_cylinder_algorithm(mutating)
+    assert EDGE_CASES[0].origin == (0.0, 0.0, -1.0)
+
+
+@pytest.mark.parametrize("bad", [None, 3, "five_step_algorithm"])
+def test_non_callables_give_a_message(bad):
+    result = check_cylinder_algorithm(bad)
+    assert not result and "expected a function" in str(result)
+
+
+def test_unknown_mistake_raises():
+    with pytest.raises(ValueError, match="unknown mistake 'caps!'"):
+        five_step_algorithm((0, 0, 0), (1, 0, 0), 1, 0, 1, mistake="caps!")
