@@ -335,6 +335,8 @@ def _exact(value: Any, name: str) -> sp.Rational:
     """A knot as an exact sympy Rational (floats are taken at their exact binary value)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real | sp.Basic):
         raise TypeError(f"{name} must be a real number, got {value!r}")
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite rational number, got {value!r}")
     number = sp.Rational(value) if isinstance(value, float) else sp.sympify(value)
     if not number.is_Rational:
         raise ValueError(f"{name} must be a finite rational number, got {value!r}")
@@ -360,28 +362,47 @@ def _branch(expr: sp.Basic, var: sp.Symbol, value: sp.Expr) -> sp.Expr | None:
 
 
 def _breakpoints(expr: sp.Basic, var: sp.Symbol) -> set[sp.Expr]:
-    """The real numbers where the answer's conditions switch."""
+    """The real numbers where the answer's conditions can switch.
+
+    Every condition is built from comparisons; each comparison ``lhs < rhs`` (or <=, >,
+    >=, =, !=) can change its truth only at a real root of ``lhs - rhs``, so between
+    consecutive roots every condition is constant. (Faster and more predictable than
+    sympy's ``as_set``.)
+    """
     points: set[sp.Expr] = set()
-    if isinstance(expr, sp.Piecewise):
-        for _, cond in expr.args:
-            if cond in (sp.true, sp.false):
+    if not isinstance(expr, sp.Piecewise):
+        return points
+    for _, cond in expr.args:
+        if isinstance(cond, sp.Symbol) or (
+            isinstance(cond, sp.Basic) and cond.atoms(sp.Symbol) - {var}
+        ):
+            raise AnswerError(f"the condition {cond} is not a comparison in {var}")
+        for relation in cond.atoms(sp.core.relational.Relational):
+            gap = sp.expand(relation.lhs - relation.rhs)
+            if var not in gap.free_symbols:
                 continue
             try:
-                boundary = cond.as_set().boundary
-            except (NotImplementedError, TypeError, ValueError) as exc:
-                raise AnswerError(f"cannot read the condition {cond} as intervals") from exc
-            if not isinstance(boundary, sp.FiniteSet):
-                raise AnswerError(f"the condition {cond} is not a union of intervals")
-            points |= {p for p in boundary if p.is_finite}
+                poly = sp.Poly(gap, var)
+            except sp.PolynomialError:
+                raise AnswerError(
+                    f"the condition {cond} must compare polynomials in {var}"
+                ) from None
+            if poly.domain not in (sp.ZZ, sp.QQ):
+                raise AnswerError(f"the condition {cond} must have rational numbers")
+            points |= set(poly.real_roots())
     return points
 
 
 def _same(a: sp.Expr, b: sp.Expr, var: sp.Symbol) -> bool:
+    """Exact equality of two pieces: expanded polynomials over Q, else sympy's simplify."""
     diff = sp.expand(a - b)
     if diff == 0:
         return True
-    if diff.is_polynomial(var):
-        return False  # an expanded non-zero polynomial is not zero
+    try:
+        if sp.Poly(diff, var).domain in (sp.ZZ, sp.QQ):
+            return False  # a non-zero polynomial with rational coefficients is not zero
+    except sp.PolynomialError:
+        pass
     return sp.simplify(diff) == 0
 
 
