@@ -6,6 +6,12 @@ parts:
     numbered: true
     chapters:
       - file: chapters/pipeline
+  - caption: B-splines and NURBS
+    numbered: true
+    chapters:
+      - file: chapters/bsplines/basis-functions
+      - file: chapters/bsplines/curves
+      - file: chapters/bsplines/nurbs
   - caption: Back matter
     chapters:
       - file: chapters/references
