@@ -18,6 +18,11 @@ parts:
       - file: chapters/subdivision/curves
       - file: chapters/subdivision/comparison
       - file: chapters/subdivision/surfaces
+  - caption: Ray tracing
+    numbered: true
+    chapters:
+      - file: chapters/raytracing/rays-and-quadrics
+      - file: chapters/raytracing/closed-cylinder
   - caption: Back matter
     chapters:
       - file: chapters/references
