@@ -9,11 +9,14 @@ advgraphics.raytrace and against dense sampling along each ray.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from advgraphics import exam, raytrace
 from advgraphics.exam import (
@@ -22,11 +25,13 @@ from advgraphics.exam import (
     MISTAKES,
     T_TOLERANCE,
     AnswerError,
+    check_basis,
     check_cylinder_algorithm,
     cylinder_hit_exact,
     five_step_algorithm,
     parse_answer,
     random_cylinder_cases,
+    two_scale_coefficients,
 )
 
 t, u = sp.symbols("t u")
@@ -121,6 +126,227 @@ def test_parse_answer_never_executes_code(tmp_path: Path):
         with pytest.raises(AnswerError):
             parse_answer(text)
     assert not marker.exists()
+
+
+# --------------------------------------------------------------------------------------
+# check_basis
+# --------------------------------------------------------------------------------------
+
+KNOTS = [0, 1, 2, 3]
+
+
+def test_model_answer_n13_is_right():
+    result = check_basis(n13_model_answer(), KNOTS, 0, 2)
+    assert result
+    assert "Correct" in str(result)
+    assert "N_{1,3}" in str(result)
+
+
+def test_the_answers_recursion_form_is_right():
+    # N_{1,3} = t/2 N_{1,2} + (3 - t)/2 N_{2,2}, with the model answer's N_{1,2}, N_{2,2}.
+    n12 = sp.Piecewise((t, (t >= 0) & (t < 1)), (2 - t, (t >= 1) & (t < 2)), (0, True))
+    n22 = sp.Piecewise((t - 1, (t >= 1) & (t < 2)), (3 - t, (t >= 2) & (t < 3)), (0, True))
+    assert check_basis(t / 2 * n12 + (3 - t) / 2 * n22, KNOTS, 0, 2)
+    assert check_basis(n12, KNOTS, 0, 1)
+    assert check_basis(n22, KNOTS, 1, 1)
+
+
+def test_any_symbol_name_and_strings_are_accepted():
+    assert check_basis(n13_model_answer(u), KNOTS, 0, 2)
+    text = (
+        "Piecewise((x^2/2, 0 <= x < 1), (-x^2 + 3*x - 3/2, 1 <= x < 2),"
+        " ((3-x)^2/2, 2 <= x < 3), (0, True))"
+    )
+    assert check_basis(text, KNOTS, 0, 2)
+
+
+def test_marking_schemes_sixths_are_rejected_on_every_span():
+    result = check_basis(n13_model_answer(factor=SIXTH), KNOTS, 0, 2)
+    assert not result
+    text = str(result)
+    assert [d.interval_text for d in result.differences] == ["[0, 1)", "[1, 2)", "[2, 3)"]
+    assert "on [0, 1): expected t**2/2, got t**2/6" in text
+    assert "on [2, 3): expected (t - 3)**2/2" in text
+
+
+def test_the_cubic_has_the_sixths():
+    cubic = sp.Piecewise(
+        (SIXTH * t**3, (t >= 0) & (t < 1)),
+        (SIXTH * (-3 * t**3 + 12 * t**2 - 12 * t + 4), (t >= 1) & (t < 2)),
+        (SIXTH * (3 * t**3 - 24 * t**2 + 60 * t - 44), (t >= 2) & (t < 3)),
+        (SIXTH * (4 - t) ** 3, (t >= 3) & (t < 4)),
+        (0, True),
+    )
+    assert check_basis(cubic, [0, 1, 2, 3, 4], 0, 3)
+    assert not check_basis(cubic, [0, 1, 2, 3, 4, 5], 1, 3)  # the same shape, one knot later
+
+
+def test_a_single_wrong_span_is_named_with_the_expected_piece():
+    answer = sp.Piecewise(
+        (t**2 / 2, (t >= 0) & (t < 1)),
+        (t * (2 - t) / 2, (t >= 1) & (t < 2)),  # forgot the second term
+        ((3 - t) ** 2 / 2, (t >= 2) & (t < 3)),
+        (0, True),
+    )
+    result = check_basis(answer, KNOTS, 0, 2)
+    assert not result
+    assert len(result.differences) == 1
+    diff = result.differences[0]
+    assert diff.interval == (1, 2)
+    assert sp.expand(diff.expected - (-(t**2) + 3 * t - 3 * HALF)) == 0
+    assert "[1, 2)" in str(result) and "expected -(2*t**2 - 6*t + 3)/2" in str(result)
+
+
+def test_missing_zero_otherwise_is_caught_outside_the_support():
+    result = check_basis(t**2 / 2, KNOTS, 0, 2)
+    assert not result
+    texts = [d.interval_text for d in result.differences]
+    assert texts == ["(-inf, 0)", "[1, 2)", "[2, 3)", "[3, inf)"]
+    assert "on [3, inf): expected 0, got t**2/2" in str(result)
+
+
+def test_missing_branch_is_reported_as_undefined():
+    answer = sp.Piecewise(
+        (t**2 / 2, (t >= 0) & (t < 1)),
+        (-(t**2) + 3 * t - 3 * HALF, (t >= 1) & (t < 2)),
+        ((3 - t) ** 2 / 2, (t >= 2) & (t < 3)),
+    )
+    result = check_basis(answer, KNOTS, 0, 2)
+    assert not result
+    assert "undefined" in str(result)
+    assert {d.interval_text for d in result.differences} == {"(-inf, 0)", "[3, inf)"}
+
+
+def test_wrong_interval_ends_are_caught_at_the_point():
+    # N_{0,0} on [0, 1, 2] is 1 on [0, 1); a closed [0, 1] is wrong at t = 1 only.
+    closed = sp.Piecewise((1, (t >= 0) & (t <= 1)), (0, True))
+    result = check_basis(closed, [0, 1, 2], 0, 0)
+    assert not result
+    (diff,) = result.differences
+    assert diff.at == 1 and diff.interval_text == "[1, 2)"
+    assert str(diff) == "at t = 1 (the left end of [1, 2)): expected 0, got 1"
+    # open on the left, (0, 1], is wrong at t = 0 and t = 1
+    assert (
+        len(
+            check_basis(
+                sp.Piecewise((1, (t > 0) & (t <= 1)), (0, True)), [0, 1, 2], 0, 0
+            ).differences
+        )
+        == 2
+    )
+
+
+def test_breakpoints_of_the_answer_inside_a_span_are_found():
+    # Right on [0, 1) except on [1/2, 1), where it is wrong.
+    answer = sp.Piecewise(
+        (t, (t >= 0) & (t < HALF)),
+        (1 - t, (t >= HALF) & (t < 1)),
+        (2 - t, (t >= 1) & (t < 2)),
+        (0, True),
+    )
+    result = check_basis(answer, [0, 1, 2], 0, 1)
+    assert not result
+    assert [d.interval_text for d in result.differences] == ["[0, 1)"]
+
+
+def test_clamped_end_is_half_open():
+    # Clamped quadratic on [0, 0, 0, 1, 1, 1]: N_{2,2} = t^2 on [0, 1), 0 at t = 1.
+    knots = [0, 0, 0, 1, 1, 1]
+    assert check_basis(interval(t**2, 0, 1), knots, 2, 2)
+    closed = sp.Piecewise((t**2, (t >= 0) & (t <= 1)), (0, True))
+    result = check_basis(closed, knots, 2, 2)
+    assert not result
+    assert "at t = 1 (the left end of [1, inf)): expected 0, got 1" in str(result)
+
+
+def test_non_uniform_and_rational_knots():
+    knots = [0, sp.Rational(1, 2), 2, 3]
+    # N_{0,1} hat on [0, 1/2, 2]: 2t on [0, 1/2), (2 - t)/(3/2) on [1/2, 2)
+    hat = sp.Piecewise(
+        (2 * t, (t >= 0) & (t < HALF)),
+        ((2 - t) * sp.Rational(2, 3), (t >= HALF) & (t < 2)),
+        (0, True),
+    )
+    assert check_basis(hat, knots, 0, 1)
+    assert not check_basis(hat, [0, 1, 2, 3], 0, 1)
+
+
+def test_floats_exact_and_inexact():
+    assert check_basis(
+        sp.Piecewise(
+            (0.5 * t**2, (t >= 0) & (t < 1)),
+            (0.5 * (3 - t) ** 2, (t >= 2) & (t < 3)),
+            (-(t**2) + 3 * t - 1.5, (t >= 1) & (t < 2)),
+            (0, True),
+        ),
+        KNOTS,
+        0,
+        2,
+    )
+    result = check_basis(n13_model_answer(factor=sp.Float(1 / 6)), KNOTS, 0, 2)
+    assert not result
+    assert "floating-point" in str(result) and "Rational(1, 6)" in str(result)
+
+
+def test_a_constant_answer_is_allowed():
+    result = check_basis(0, KNOTS, 0, 2)
+    assert not result and "on [0, 1): expected t**2/2, got 0" in str(result)
+
+
+@pytest.mark.parametrize(
+    ("answer", "message"),
+    [
+        (t**2 / 2 + u, r"several variables \(t, u\)"),
+        ([t**2 / 2], "must be a sympy expression"),
+        (object(), "must be a sympy expression"),
+        (None, "must be a sympy expression"),
+        (True, "must be a sympy expression"),
+        (t < 1, "must be an expression"),
+        (sp.Matrix([t]), "must be a sympy expression"),
+        ("t**2/2 +", "could not parse"),
+        ("Piecewise((t, t))", "the condition t "),
+        ("import os", "could not parse"),
+    ],
+)
+def test_untrusted_answers_give_a_message_not_a_traceback(answer, message):
+    result = check_basis(answer, KNOTS, 0, 2)
+    assert not result
+    assert result.problem is not None
+    assert re.search(message, str(result)), str(result)
+
+
+def test_non_polynomial_answers_are_compared_not_crashed():
+    f = sp.Function("f")
+    assert not check_basis(f(t), KNOTS, 0, 2)
+    assert not check_basis(sp.sin(t), KNOTS, 0, 2)
+    assert check_basis(n13_model_answer() + sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1, KNOTS, 0, 2)
+
+
+@settings(max_examples=60, deadline=None, database=None)
+@given(st.text(max_size=60))
+def test_check_basis_never_raises_on_text(text):
+    result = check_basis(text, KNOTS, 0, 2)
+    assert isinstance(str(result), str)
+    assert bool(result) in (True, False)
+
+
+@pytest.mark.parametrize(
+    ("knots", "i", "degree", "error", "message"),
+    [
+        ([0, 2, 1, 3], 0, 2, ValueError, "non-decreasing"),
+        ([0, 1, 2, 3], 1, 2, ValueError, "needs knots t_1 .. t_4"),
+        ([0, 1, 2, 3], 0, 2.0, TypeError, "degree must be an integer"),
+        ([0, 1, 2, 3], -1, 2, ValueError, "i must be at least 0"),
+        ([0, 1, 2, 3], 0, -1, ValueError, "degree must be at least 0"),
+        ("0123", 0, 2, TypeError, "knots must be a sequence"),
+        ([0, 1, "2", 3], 0, 2, TypeError, r"knots\[2\] must be a real number"),
+        ([0, 1, math.nan, 3], 0, 2, ValueError, r"knots\[2\] must be a finite rational"),
+        ([0, 1, sp.sqrt(2), 3], 0, 2, ValueError, r"knots\[2\] must be a finite rational"),
+    ],
+)
+def test_bad_question_parameters_raise(knots, i, degree, error, message):
+    with pytest.raises(error, match=message):
+        check_basis(t, knots, i, degree)
 
 
 # --------------------------------------------------------------------------------------
@@ -345,3 +571,19 @@ def test_non_callables_give_a_message(bad):
 def test_unknown_mistake_raises():
     with pytest.raises(ValueError, match="unknown mistake 'caps!'"):
         five_step_algorithm((0, 0, 0), (1, 0, 0), 1, 0, 1, mistake="caps!")
+
+
+# --------------------------------------------------------------------------------------
+# Practice: two-scale coefficients
+# --------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("degree", [0, 1, 2, 3, 4])
+def test_two_scale_coefficients_are_binomial(degree):
+    expected = tuple(sp.Rational(math.comb(degree + 1, k), 2**degree) for k in range(degree + 2))
+    assert two_scale_coefficients(degree) == expected
+
+
+def test_two_scale_coefficients_bad_degree():
+    with pytest.raises(TypeError, match="degree must be an integer"):
+        two_scale_coefficients(2.5)
