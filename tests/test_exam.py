@@ -31,7 +31,6 @@ from advgraphics.exam import (
     five_step_algorithm,
     parse_answer,
     random_cylinder_cases,
-    two_scale_coefficients,
 )
 
 t, u = sp.symbols("t u")
@@ -571,19 +570,3 @@ def test_non_callables_give_a_message(bad):
 def test_unknown_mistake_raises():
     with pytest.raises(ValueError, match="unknown mistake 'caps!'"):
         five_step_algorithm((0, 0, 0), (1, 0, 0), 1, 0, 1, mistake="caps!")
-
-
-# --------------------------------------------------------------------------------------
-# Practice: two-scale coefficients
-# --------------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("degree", [0, 1, 2, 3, 4])
-def test_two_scale_coefficients_are_binomial(degree):
-    expected = tuple(sp.Rational(math.comb(degree + 1, k), 2**degree) for k in range(degree + 2))
-    assert two_scale_coefficients(degree) == expected
-
-
-def test_two_scale_coefficients_bad_degree():
-    with pytest.raises(TypeError, match="degree must be an integer"):
-        two_scale_coefficients(2.5)

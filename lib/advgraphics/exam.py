@@ -48,7 +48,9 @@ from advgraphics.validation import check_count
 __all__ = [
     "DETAILS",
     "EDGE_CASES",
+    "MISTAKES",
     "T_TOLERANCE",
+    "AnswerError",
     "BasisCheck",
     "BasisDifference",
     "CaseResult",
@@ -60,7 +62,6 @@ __all__ = [
     "five_step_algorithm",
     "parse_answer",
     "random_cylinder_cases",
-    "two_scale_coefficients",
 ]
 
 # ---------------------------------------------------------------------------------------
@@ -1114,49 +1115,3 @@ def five_step_algorithm(
     if not candidates:
         return None
     return candidates[0] if mistake == "smallest" else min(candidates)
-
-
-# ---------------------------------------------------------------------------------------
-# Practice: the two-scale relation behind subdivision masks
-# ---------------------------------------------------------------------------------------
-
-
-def two_scale_coefficients(degree: int) -> tuple[sp.Rational, ...]:
-    """The c_k with N(t) = sum_k c_k N(2t - k) for the uniform B-spline N of ``degree``.
-
-    N is the degree-p basis function on the knots 0, 1, ..., p + 1 and N(2t - k) the
-    same function on the half-spaced knots k/2, ..., (k + p + 1)/2. The c_k are found by
-    solving the linear equations that make both sides agree on every half span, from
-    :func:`advgraphics.symbolic.basis_piecewise`; they are the binomial weights
-    C(p + 1, k) / 2^p (Lane and Riesenfeld 1980), the masks of subdivision: for p = 2,
-    (1, 3, 3, 1)/4, Chaikin's rules 3/4, 1/4.
-
-    Parameters
-    ----------
-    degree : int
-        p >= 0.
-
-    Returns
-    -------
-    tuple of sympy.Rational, length p + 2
-    """
-    from advgraphics.symbolic import basis_piecewise
-
-    p = check_count(degree, "degree", minimum=0)
-    t = sp.Symbol("t")
-    coeffs = sp.symbols(f"c0:{p + 2}")
-    coarse = basis_piecewise(list(range(p + 2)), 0, p, t)
-    fine = [
-        basis_piecewise([sp.Rational(k + j, 2) for j in range(p + 2)], 0, p, t)
-        for k in range(p + 2)
-    ]
-    equations = []
-    for half in range(2 * (p + 1)):
-        sample = sp.Rational(2 * half + 1, 4)  # the middle of the half span [half/2, (half+1)/2)
-        lhs = _branch(coarse, t, sample)
-        rhs = sum(cf * _branch(f, t, sample) for cf, f in zip(coeffs, fine, strict=True))
-        equations += sp.Poly(sp.expand(lhs - rhs), t).all_coeffs()
-    solution = sp.solve(equations, coeffs, dict=True)
-    if len(solution) != 1 or len(solution[0]) != len(coeffs):
-        raise ValueError(f"the two-scale equations of degree {p} have no unique solution")
-    return tuple(solution[0][c] for c in coeffs)
