@@ -378,7 +378,7 @@ def test_catalogue_answers_match_raytrace(case):
 
 def test_every_detail_has_edge_cases():
     assert {c.detail for c in EDGE_CASES} == set(DETAILS) - {"general"}
-    assert set(MISTAKES) == set(DETAILS) - {"general"}
+    assert set(MISTAKES) == set(DETAILS) - {"general"} | {"t-for-z"}
 
 
 def _dense_first_hit(case, samples=400_001):
@@ -468,7 +468,13 @@ def test_raytrace_passes():
     assert check_cylinder_algorithm(lambda *a: float(raytrace.intersect_cylinder(*a).t))  # inf
 
 
-@pytest.mark.parametrize("mistake", sorted(MISTAKES))
+def test_the_schemes_t_for_z_is_caught():
+    result = check_cylinder_algorithm(lambda *a: five_step_algorithm(*a, mistake="t-for-z"))
+    assert not result
+    assert {"zd-zero", "general"} <= set(result.missed_details)
+
+
+@pytest.mark.parametrize("mistake", sorted(set(MISTAKES) - {"t-for-z"}))
 def test_each_mistake_is_caught_and_named(mistake):
     def wrong(E, D, radius, zmin, zmax):
         return five_step_algorithm(E, D, radius, zmin, zmax, mistake=mistake)

@@ -1036,7 +1036,8 @@ def check_cylinder_algorithm(
 # The model answer's five steps, with the classic mistakes as switches
 # ---------------------------------------------------------------------------------------
 
-#: The mistakes :func:`five_step_algorithm` can make, keyed like :data:`DETAILS`.
+#: The mistakes :func:`five_step_algorithm` can make: one per key of :data:`DETAILS`
+#: (bar "general"), plus the marking scheme's literal "zmin <= t_i <= zmax".
 MISTAKES: dict[str, str] = {
     "caps": "skips step 3: only the side is intersected",
     "zd-zero": "computes t3, t4 = (z - z_E) / z_D without checking z_D = 0",
@@ -1047,6 +1048,8 @@ MISTAKES: dict[str, str] = {
     "rim": "uses strict comparisons zmin < z < zmax and x^2 + y^2 < r^2",
     "tangent": "treats a zero discriminant as no intersection (disc > 0)",
     "t-zero": "rejects t <= 0 instead of t < 0 (the marking scheme's wording)",
+    "t-for-z": "checks zmin <= t <= zmax instead of zmin <= z <= zmax "
+    "(the marking scheme's wording)",
 }
 
 
@@ -1099,7 +1102,8 @@ def five_step_algorithm(
             t1, t2 = (-b - root) / (2 * a), (-b + root) / (2 * a)
             side = (t1,) if mistake == "inside" else (t1, t2)
             # (2) on the finite cylinder?
-            candidates += [t for t in side if between(zmin, ze + t * zd, zmax)]
+            height = (lambda t: t) if mistake == "t-for-z" else (lambda t: ze + t * zd)
+            candidates += [t for t in side if between(zmin, height(t), zmax)]
     # (3) the caps
     if mistake != "caps" and (zd != 0 or mistake == "zd-zero"):
         for cap in (zmin, zmax):
