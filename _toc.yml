@@ -23,6 +23,11 @@ parts:
     chapters:
       - file: chapters/raytracing/rays-and-quadrics
       - file: chapters/raytracing/closed-cylinder
+  - caption: The exam question, worked
+    numbered: true
+    chapters:
+      - file: chapters/exam/paper9-q6
+      - file: chapters/exam/self-check
   - caption: Back matter
     chapters:
       - file: chapters/references

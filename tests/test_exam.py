@@ -87,6 +87,8 @@ def test_parse_answer_reads_piecewise_and_chained_comparisons():
         ("t(t - 1)", r"product needs \*"),
         ("__import__('os')", r"__import__\(\.\.\.\) is not allowed"),
         ("t.__class__", "not allowed"),
+        ("__import__('os').system('ls')", "is not allowed in an answer"),
+        ("Piecewise.__call__(t)", "is not allowed in an answer"),
         ("lambda: 1", "not allowed"),
         ("[1, 2]", "not allowed"),
         ("'abc'", "not a number"),

@@ -210,6 +210,8 @@ def parse_answer(text: str) -> sp.Basic:
         if isinstance(node, ast.Tuple):
             return tuple(build(e) for e in node.elts)
         if isinstance(node, ast.Call):
+            if isinstance(node.func, ast.Attribute | ast.Subscript):
+                raise AnswerError(f"{ast.unparse(node)!r} is not allowed in an answer")
             if not isinstance(node.func, ast.Name):
                 # "(3 - t)(t - 1)" parses as a call of (3 - t): a product without its *.
                 raise AnswerError(
