@@ -23,6 +23,8 @@ parts:
     chapters:
       - file: chapters/raytracing/rays-and-quadrics
       - file: chapters/raytracing/closed-cylinder
+      - file: chapters/raytracing/numerics
+      - file: chapters/raytracing/renderer
   - caption: The exam question, worked
     numbered: true
     chapters:
