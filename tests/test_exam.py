@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -304,6 +305,7 @@ def test_a_constant_answer_is_allowed():
         (True, "must be a sympy expression"),
         (t < 1, "must be an expression"),
         (sp.Matrix([t]), "must be a sympy expression"),
+        (sp.Lambda(t, t**2 / 2), "is a Lambda"),
         ("t**2/2 +", "could not parse"),
         ("Piecewise((t, t))", "the condition t "),
         ("import os", "could not parse"),
@@ -548,6 +550,7 @@ def test_exceptions_in_the_function_fail_the_case():
     assert len(result.failures) == len(result.results)
     assert not check_cylinder_algorithm(lambda E: 1.0)  # wrong signature: TypeError each case
     assert not check_cylinder_algorithm(lambda *a: 1 / 0)
+    assert "raised SystemExit" in str(check_cylinder_algorithm(lambda *a: sys.exit(3)))
 
 
 def test_numbers_of_other_types_are_accepted():

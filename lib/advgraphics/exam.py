@@ -489,6 +489,8 @@ def _check_basis(answer, knots, i, degree, name, basis_piecewise) -> BasisCheck:
             f"got {type(answer).__name__}: {answer!r}"[:300]
         )
     answer = sp.sympify(answer)
+    if isinstance(answer, sp.Lambda):
+        raise AnswerError("the answer is a Lambda; pass its expression instead, e.g. f.expr")
     if not isinstance(answer, sp.Expr):
         raise AnswerError(
             f"the answer must be an expression in t, got a {type(answer).__name__} ({answer})"
@@ -966,7 +968,7 @@ def _run_case(function: Callable[..., Any], case: CylinderCase, tol: float) -> C
             value = function(
                 list(case.origin), list(case.direction), case.radius, case.zmin, case.zmax
             )
-        except Exception as exc:  # the reader's code: any exception fails this case only
+        except (Exception, SystemExit) as exc:  # the reader's code: fails this case only
             text = str(exc).splitlines()[0][:80] if str(exc) else ""
             return CaseResult(
                 case,
