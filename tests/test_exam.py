@@ -333,6 +333,37 @@ def test_check_basis_never_raises_on_text(text):
     assert bool(result) in (True, False)
 
 
+simple_knots = st.lists(
+    st.fractions(min_value=-5, max_value=5, max_denominator=6), min_size=3, max_size=6, unique=True
+).map(sorted)
+
+
+@settings(max_examples=15, deadline=None, database=None)
+@given(simple_knots, st.data())
+def test_sympys_bspline_basis_passes_on_simple_knots(knots, data):
+    # sympy's bspline_basis is an independent implementation; with simple knots every
+    # N_{i,p}, p >= 1, is continuous, so its closed intervals change no value.
+    degree = data.draw(st.integers(1, len(knots) - 2))
+    i = data.draw(st.integers(0, len(knots) - degree - 2))
+    exact = tuple(sp.Rational(k.numerator, k.denominator) for k in knots)
+    assert check_basis(sp.bspline_basis(degree, exact, i, t), exact, i, degree)
+
+
+@settings(max_examples=15, deadline=None, database=None)
+@given(simple_knots, st.data())
+def test_a_change_on_one_span_is_reported_on_that_span(knots, data):
+    degree = data.draw(st.integers(1, len(knots) - 2))  # continuous: sympy's closed intervals agree
+    i = data.draw(st.integers(0, len(knots) - degree - 2))
+    j = data.draw(st.integers(i, i + degree))  # a span of the support
+    exact = [sp.Rational(k.numerator, k.denominator) for k in knots]
+    lo, hi = exact[j], exact[j + 1]
+    true = sp.bspline_basis(degree, tuple(exact), i, t)
+    answer = sp.Piecewise((true + t - lo, (t > lo) & (t < hi)), (true, True))  # 0 at t = lo
+    result = check_basis(answer, exact, i, degree)
+    assert not result
+    assert [d.interval_text for d in result.differences] == [f"[{lo}, {hi})"]
+
+
 @pytest.mark.parametrize(
     ("knots", "i", "degree", "error", "message"),
     [
