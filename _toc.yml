@@ -25,6 +25,11 @@ parts:
       - file: chapters/raytracing/closed-cylinder
       - file: chapters/raytracing/numerics
       - file: chapters/raytracing/renderer
+  - caption: The exam question, worked
+    numbered: true
+    chapters:
+      - file: chapters/exam/paper9-q6
+      - file: chapters/exam/self-check
   - caption: Back matter
     chapters:
       - file: chapters/references
