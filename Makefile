@@ -19,7 +19,9 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 book execute nbval site-build: export IPYTHONDIR := $(abspath .ipython)
 
 NOTEBOOKS = $(shell find chapters -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' | sort)
-NBVAL_FLAGS := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg -n 2 --dist loadfile
+# One kernel at a time: with two xdist workers a kernel once died at start-up on a fresh
+# clone (two kernels starting side by side); sequential costs about a minute and never flakes.
+NBVAL_FLAGS := --nbval --nbval-sanitize-with tests/nbval_sanitize.cfg
 
 .PHONY: help setup book test lint unit nbval site-build site lab execute bench clean distclean
 
@@ -34,6 +36,8 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PY) -m pip install --quiet --quiet -r requirements.txt
 	$(PY) -m pip install --quiet --quiet --no-deps --editable .
 	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
+	@# the executing kernels' IPython profile, made once here rather than by kernels racing
+	@IPYTHONDIR=$(abspath .ipython) $(PY) -c "from IPython.core.profiledir import ProfileDir as P; P.create_profile_dir_by_name('$(abspath .ipython)', 'default')"
 	@touch $@
 
 book: setup  ## build the whole site into _build/html
@@ -48,7 +52,7 @@ lint: setup  ## ruff: lint and format check (library, tests, notebooks)
 	$(BIN)/ruff format --check .
 
 unit: setup  ## the library's unit and property tests, and the notebooks' bookkeeping
-	$(BIN)/pytest -m "not site"
+	$(BIN)/pytest -m "not site" -n 2
 
 nbval: setup  ## re-execute every notebook and compare with its stored outputs
 	$(BIN)/pytest $(NBVAL_FLAGS) chapters
