@@ -40,6 +40,9 @@ def test_check_count():
     for bad in (1.5, 2.0, True, "2"):
         with pytest.raises(TypeError, match="levels must be an integer"):
             check_count(bad, "levels")
+        # a wrong kind of count is also a bad value: callers catching ValueError see it too
+        with pytest.raises(ValueError, match="levels must be an integer"):
+            check_count(bad, "levels")
 
 
 def test_check_positive():

@@ -13,7 +13,16 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["as_finite_array", "as_points", "check_count", "check_positive"]
+__all__ = ["NotAnIntegerError", "as_finite_array", "as_points", "check_count", "check_positive"]
+
+
+class NotAnIntegerError(TypeError, ValueError):
+    """A count (degree, levels, index) that is not an integer.
+
+    It is both: a value of the wrong kind (``TypeError``, as scipy and The NURBS Book's
+    conventions want for a degree of 2.5) and a bad value for the argument
+    (``ValueError``, which is what a caller catching bad input expects).
+    """
 
 
 def as_finite_array(value: Any, name: str, *, ndim: int | None = None) -> np.ndarray:
@@ -70,13 +79,14 @@ def check_count(value: Any, name: str, *, minimum: int = 0) -> int:
 
     Raises
     ------
-    TypeError
-        If ``value`` is not an integer (``True``/``False`` and ``2.0`` included).
+    NotAnIntegerError
+        (a ``TypeError`` and a ``ValueError``) if ``value`` is not an integer
+        (``True``/``False`` and ``2.0`` included).
     ValueError
         If ``value < minimum``.
     """
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} must be an integer, got {value!r}")
+        raise NotAnIntegerError(f"{name} must be an integer, got {value!r}")
     if value < minimum:
         raise ValueError(f"{name} must be at least {minimum}, got {value}")
     return int(value)
