@@ -424,3 +424,36 @@ def test_unsorted_parameters_on_uneven_knots(gaps, p, seed):
     u = np.concatenate([rng.uniform(0, inner[-1], 300), t[p : n + 1]])
     rng.shuffle(u)
     np.testing.assert_allclose(c(u), BSpline(t, P, p)(u), rtol=1e-8, atol=1e-8)
+
+
+def test_basis_far_from_narrow_spans_is_zero_not_nan():
+    # (u - t_i) / (t_{i+p} - t_i) overflows far from a narrow span; it multiplies a
+    # basis function that is 0 there, so the result is 0
+    N = basis_functions([0, 1e-300, 2e-300], 1, [1e10, 1e-300, 0.5e-300, -1e10])
+    np.testing.assert_allclose(N[:, 0], [0.0, 1.0, 0.5, 0.0], rtol=1e-15)
+    # spans narrower than 1 / max_float (1 / width overflows)
+    N = basis_functions([0, 5e-324, 1e-323, 1.5e-323], 1, [0.0, 5e-324, 1e-323])
+    np.testing.assert_array_equal(N, [[0, 0], [1, 0], [0, 1]])
+
+
+def test_knots_wider_than_the_float_range_are_rejected():
+    with pytest.raises(ValueError, match="too wide: t_m - t_0 overflows"):
+        basis_functions([-1e308, 0, 1e308], 1, 0.0)
+    with pytest.raises(ValueError, match="too wide: t_m - t_0 overflows"):
+        BSplineCurve([[0.0], [1.0]], [-1e308, 0, 1e308], 0)
+
+
+def test_huge_control_points_raise_instead_of_overflowing():
+    c = BSplineCurve([[1e308], [-1e308], [1e308]], [0, 0, 0, 1, 1, 1], 2)
+    with pytest.raises(ValueError, match="control points too large"):
+        c(0.5)
+    # the same curve scaled down is fine (and exact at the ends)
+    small = BSplineCurve([[1e300], [-1e300], [1e300]], [0, 0, 0, 1, 1, 1], 2)
+    np.testing.assert_array_equal(small([0.0, 1.0]), [[1e300], [1e300]])
+
+
+def test_derivative_that_overflows_raises():
+    c = BSplineCurve([[0.0], [1.0]], [0, 0, 5e-324, 5e-324], 1)
+    np.testing.assert_array_equal(c([0.0, 5e-324]), [[0.0], [1.0]])
+    with pytest.raises(ValueError, match="the derivative overflows"):
+        c.derivative()

@@ -111,3 +111,22 @@ def test_clamped_and_uniform_knots():
         clamped_knots(4, 3, domain=(1.0, 1.0))
     with pytest.raises(ValueError, match="step finite and > 0"):
         uniform_knots(4, 2, step=0.0)
+
+
+def test_knot_helpers_reject_bad_arguments_by_name():
+    with pytest.raises(TypeError, match="n_control must be an integer"):
+        as_knot_vector([0, 1, 2, 3], 1, n_control="2")
+    with pytest.raises(ValueError, match="n_control must be at least 0"):
+        as_knot_vector([0, 1, 2, 3], 1, n_control=-1)
+    with pytest.raises(ValueError, match=r"domain must be two numbers \(a, b\), got 3"):
+        clamped_knots(4, 2, domain=(0, 1, 2))
+    with pytest.raises(ValueError, match=r"domain .* is too wide"):
+        clamped_knots(4, 2, domain=(-1e308, 1e308))
+    with pytest.raises(ValueError, match="start must be an array of numbers"):
+        uniform_knots(4, 2, start="a")
+    with pytest.raises(ValueError, match="start must be 0-dimensional"):
+        uniform_knots(4, 2, start=[0, 1])
+    with pytest.raises(ValueError, match="step contains NaN"):
+        uniform_knots(4, 2, step=np.nan)
+    with pytest.raises(ValueError, match="the knots overflow"):
+        uniform_knots(4, 2, step=1e308)

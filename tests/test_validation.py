@@ -47,3 +47,10 @@ def test_check_positive():
     for bad in (0, -1, np.nan, np.inf, "x", None):
         with pytest.raises(ValueError, match="radius must be"):
             check_positive(bad, "radius")
+
+
+def test_check_positive_rejects_strings_and_bools():
+    # float("1") and float(True) succeed; neither is a radius
+    for bad in ("1", b"1", True, np.bool_(True)):
+        with pytest.raises(ValueError, match="radius must be a number"):
+            check_positive(bad, "radius")

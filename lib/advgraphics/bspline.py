@@ -84,11 +84,23 @@ def _cox_de_boor(t: np.ndarray, p: int, u: np.ndarray) -> np.ndarray:
         den_l = t[d:m] - t[: m - d]
         den_r = t[d + 1 : m + 1] - t[1 : m - d + 1]
         # 0/0 = 0: a zero denominator multiplies a basis function that is 0 everywhere.
-        inv_l = np.divide(1.0, den_l, out=np.zeros_like(den_l), where=den_l > 0)
-        inv_r = np.divide(1.0, den_r, out=np.zeros_like(den_r), where=den_r > 0)
-        left = (u[:, None] - t[None, : m - d]) * inv_l
-        right = (t[None, d + 1 : m + 1] - u[:, None]) * inv_r
-        N = left * N[:, : m - d] + right * N[:, 1 : m - d + 1]
+        with np.errstate(over="ignore", invalid="ignore"):
+            inv_l = np.divide(1.0, den_l, out=np.zeros_like(den_l), where=den_l > 0)
+            inv_r = np.divide(1.0, den_r, out=np.zeros_like(den_r), where=den_r > 0)
+            # Far from a narrow span (or across a huge range of knots) a factor can
+            # overflow; it then multiplies a basis function that is 0 at u, and is dropped.
+            left = (u[:, None] - t[None, : m - d]) * inv_l
+            right = (t[None, d + 1 : m + 1] - u[:, None]) * inv_r
+            # a span narrower than 1/max_float: 1/den overflows, divide instead
+            tiny_l, tiny_r = np.isinf(inv_l), np.isinf(inv_r)
+            if tiny_l.any():
+                left[:, tiny_l] = (u[:, None] - t[None, : m - d][:, tiny_l]) / den_l[tiny_l]
+            if tiny_r.any():
+                right[:, tiny_r] = (t[None, d + 1 : m + 1][:, tiny_r] - u[:, None]) / den_r[tiny_r]
+        lower_l, lower_r = N[:, : m - d], N[:, 1 : m - d + 1]
+        left = np.where(lower_l != 0, left, 0.0)
+        right = np.where(lower_r != 0, right, 0.0)
+        N = left * lower_l + right * lower_r
     return N
 
 
@@ -316,7 +328,15 @@ class BSplineCurve:
             js = spans(t, p)
             B = _span_basis_coefficients(t, p, js)  # (S, p+1 functions, p+1 powers)
             idx = js[:, None] - p + np.arange(p + 1)[None, :]  # control points of each span
-            A = np.einsum("srk,srd->skd", B, P[idx])
+            with np.errstate(over="ignore", invalid="ignore"):
+                A = np.einsum("srk,srd->skd", B, P[idx])
+                # Horner's partial sums on [0, 1] are bounded by sum_k |A[s, k]|
+                bound = np.abs(A).sum(axis=1)
+            if not np.all(np.isfinite(bound)):
+                raise ValueError(
+                    "control points too large: the polynomial form of the curve overflows "
+                    f"(largest |coordinate| {np.abs(P).max():g})"
+                )
             breaks = np.append(t[js], t[len(t) - p - 1])
             # Horner reads one power at a time: store each power contiguously.
             by_power = np.ascontiguousarray(A.transpose(1, 0, 2))
@@ -419,7 +439,13 @@ class BSplineCurve:
                 "derivative() needs every inner knot of multiplicity at most p"
             )
         den = t[p + 1 : len(t) - 1] - t[1 : len(t) - p - 1]
-        Q = p * np.diff(P, axis=0) / den[:, None]
+        with np.errstate(over="ignore", invalid="ignore"):
+            Q = p * np.diff(P, axis=0) / den[:, None]
+        if not np.all(np.isfinite(Q)):
+            raise ValueError(
+                "the derivative overflows: its control points p (P_{i+1} - P_i) / "
+                "(t_{i+p+1} - t_{i+1}) are too large for a float"
+            )
         return BSplineCurve(Q, inner, p - 1)
 
     def insert_knot(self, u: Any, times: Any = 1) -> BSplineCurve:

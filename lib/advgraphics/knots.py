@@ -123,12 +123,20 @@ def as_knot_vector(
         Non-integer degree.
     ValueError
         Negative degree, NaN or inf, not 1-D, fewer than ``p + 2`` knots, a count
-        inconsistent with ``n_control``, decreasing knots, or a knot of
-        multiplicity greater than ``p + 1``.
+        inconsistent with ``n_control``, decreasing knots, a knot of
+        multiplicity greater than ``p + 1``, or knots so far apart that
+        ``t_m - t_0`` overflows.
     """
     p = check_degree(degree)
+    if n_control is not None:
+        n_control = check_count(n_control, "n_control")
     t = np.array(as_finite_array(knots, "knots", ndim=1), dtype=float)
     _check_order(t, p, n_control, multiplicity=not single)
+    with np.errstate(over="ignore"):
+        extent = t[-1] - t[0]
+    if not np.isfinite(extent):
+        # every difference of knots must be a float: the recursion divides by them
+        raise ValueError(f"knots span [{t[0]}, {t[-1]}], too wide: t_m - t_0 overflows a float")
     t.setflags(write=False)
     return t
 
@@ -253,9 +261,16 @@ def clamped_knots(n_control: Any, degree: Any, domain: tuple[float, float] = (0.
     """
     p = check_degree(degree)
     n = check_count(n_control, "n_control", minimum=p + 1)
-    a, b = as_finite_array(domain, "domain", ndim=1)
+    ab = as_finite_array(domain, "domain", ndim=1)
+    if ab.shape != (2,):
+        raise ValueError(f"domain must be two numbers (a, b), got {ab.size} values")
+    a, b = ab
     if not a < b:
         raise ValueError(f"domain must have a < b, got ({a}, {b})")
+    with np.errstate(over="ignore"):
+        width = b - a
+    if not np.isfinite(width):
+        raise ValueError(f"domain ({a}, {b}) is too wide: b - a overflows a float")
     inner = np.linspace(a, b, n - p + 1)
     return np.concatenate([np.full(p, a), inner, np.full(p, b)])
 
@@ -268,6 +283,11 @@ def uniform_knots(n_control: Any, degree: Any, start: float = 0.0, step: float =
     """
     p = check_degree(degree)
     n = check_count(n_control, "n_control", minimum=p + 1)
-    if not (np.isfinite(start) and np.isfinite(step)) or step <= 0:
+    start = float(as_finite_array(start, "start", ndim=0))
+    step = float(as_finite_array(step, "step", ndim=0))
+    if step <= 0:
         raise ValueError(f"start must be finite and step finite and > 0, got {start}, {step}")
+    last = start + step * float(n + p)
+    if not np.isfinite(last):
+        raise ValueError(f"the knots overflow: start + step * (n + p) = {last}")
     return start + step * np.arange(n + p + 1, dtype=float)

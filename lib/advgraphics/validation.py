@@ -88,8 +88,11 @@ def check_positive(value: Any, name: str) -> float:
     Raises
     ------
     ValueError
-        If ``value`` is not a finite number greater than zero.
+        If ``value`` is not a finite number greater than zero (a string such as
+        ``"1"`` and ``True`` are not numbers here, even though ``float`` takes them).
     """
+    if isinstance(value, str | bytes | bool | np.bool_):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):

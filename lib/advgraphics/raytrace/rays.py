@@ -74,7 +74,12 @@ class Hit:
 
 
 def check_coordinate(value: Any, name: str) -> float:
-    """``value`` as a finite float of magnitude at most :data:`COORDINATE_LIMIT`."""
+    """``value`` as a finite float of magnitude at most :data:`COORDINATE_LIMIT`.
+
+    A string (``"1"``) or a bool is not a number here, although ``float`` takes it.
+    """
+    if isinstance(value, str | bytes | bool | np.bool_):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):
