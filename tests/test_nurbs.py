@@ -229,3 +229,31 @@ def test_symbolic_curve_pieces_bad_input():
         curve_pieces([[0, 0], [1, 1], [2, 0]], [0, 0, 0, 1, 1, 1], 2, [1, 1])
     with pytest.raises(ValueError, match=r"weights must be > 0; weights\[1\] = -1"):
         curve_pieces([[0, 0], [1, 1], [2, 0]], [0, 0, 0, 1, 1, 1], 2, [1, -1, 1])
+
+
+def test_rational_basis_needs_a_domain():
+    # one basis function of degree 1 on [0, 1, 1]: the "domain" [t_1, t_1] = [1, 1]
+    # and every N is 0 at u = 1 (R would be 0 / 0)
+    with pytest.raises(ValueError, match="degree 1 needs at least 2 weights, got 1"):
+        rational_basis([0, 1, 1], [1.0], 1, 1.0)
+    with pytest.raises(ValueError, match=r"the domain \[t_p, t_n\] = \[1.0, 1.0\] has zero width"):
+        rational_basis([0, 1, 1, 2], [1.0, 1.0], 1, 1.0)
+    with pytest.raises(ValueError, match="degree 2 needs at least 3 weights, got 1"):
+        rational_basis([0, 1, 2, 3], [1.0], 2, 1.5)
+
+
+def test_subnormal_weights_are_rejected():
+    P = [[0, 0], [1, 2], [3, 2], [4, 0]]
+    with pytest.raises(ValueError, match=r"weights must be at least 2.23e-308.*weights\[0\]"):
+        rational_basis([0, 0, 0, 1, 1, 1], [5e-324, 1, 1], 2, 0.5)
+    with pytest.raises(ValueError, match=r"weights must be at least .*weights\[2\]"):
+        NURBSCurve(P, [1, 1, 1e-320, 1], clamped_knots(4, 2), 2)
+    # the smallest normal weights are fine: R is unchanged by scaling every weight
+    R = rational_basis([0, 0, 0, 1, 1, 1], [3e-308, 6e-308, 3e-308], 2, [0.0, 0.5, 1.0])
+    np.testing.assert_allclose(R, rational_basis([0, 0, 0, 1, 1, 1], [1, 2, 1], 2, [0, 0.5, 1]))
+
+
+def test_weighted_points_that_overflow_raise():
+    P = [[1e10, 0], [1, 1], [2, 2], [3, 3]]
+    with pytest.raises(ValueError, match="weights times control_points overflow"):
+        NURBSCurve(P, [1e300] * 4, clamped_knots(4, 2), 2)

@@ -11,6 +11,7 @@ from sympy.functions.special.bsplines import bspline_basis
 
 from advgraphics.symbolic import (
     basis_piecewise,
+    curve_pieces,
     derivative_jumps,
     recursion_coefficients,
     span_polynomials,
@@ -244,3 +245,43 @@ def test_t_must_be_a_symbol():
 def test_recursion_coefficients_need_degree_one():
     with pytest.raises(ValueError, match="degree must be at least 1"):
         recursion_coefficients([0, 1], 0, 0)
+
+
+def test_curve_pieces_rejects_a_curve_without_a_domain():
+    # one control point of degree 2: the "domain" [t_2, t_1] is reversed; no pieces
+    with pytest.raises(ValueError, match="degree 2 needs at least 3 control points, got 1"):
+        curve_pieces([[0, 0]], [0, 1, 2, 3], 2)
+    with pytest.raises(ValueError, match=r"the domain \[t_p, t_n\] = \[1, 1\] has zero width"):
+        curve_pieces([[0], [1]], [0, 1, 1, 2], 1)
+
+
+@pytest.mark.parametrize("bad", [float("nan"), sp.nan, sp.oo, -sp.oo, sp.zoo])
+def test_curve_pieces_rejects_nan_and_inf(bad):
+    knots = [0, 0, 0, 1, 1, 1]
+    with pytest.raises(ValueError, match=r"control_points\[1\]\[1\] = .* is not a finite number"):
+        curve_pieces([[0, 0], [1, bad], [2, 0]], knots, 2)
+    with pytest.raises(ValueError, match=r"weights(\[1\] = .* is not a finite| must be > 0)"):
+        curve_pieces([[0, 0], [1, 1], [2, 0]], knots, 2, [1, bad, 1])
+
+
+def test_curve_pieces_rejects_malformed_control_points():
+    knots = [0, 0, 0, 1, 1, 1]
+    with pytest.raises(
+        ValueError, match=r"shape \(n, dim\) with dim >= 1, got rows of lengths \[1, 2\]"
+    ):
+        curve_pieces([[0, 0], [1], [2, 0]], knots, 2)
+    with pytest.raises(ValueError, match=r"rows of lengths \[0\]"):
+        curve_pieces([[], [], []], knots, 2)
+    with pytest.raises(TypeError, match=r"control_points\[0\] must be a sequence of coordinates"):
+        curve_pieces([0, 1, 2], knots, 2)
+    with pytest.raises(TypeError, match="control_points must be a sequence of points"):
+        curve_pieces(5, knots, 2)
+
+
+def test_derivative_jumps_names_a_bad_at():
+    with pytest.raises(TypeError, match="at must be a rational number, got 'a'"):
+        derivative_jumps([0, 1, 2, 3], 0, 2, "a")
+    with pytest.raises(TypeError, match="at must be a rational number, got a"):
+        derivative_jumps([0, 1, 2, 3], 0, 2, sp.Symbol("a"))
+    with pytest.raises(ValueError, match="at must be finite, got nan"):
+        derivative_jumps([0, 1, 2, 3], 0, 2, float("nan"))

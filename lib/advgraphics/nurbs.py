@@ -43,6 +43,13 @@ def _weights(weights: Any, n: int) -> np.ndarray:
     bad = np.flatnonzero(~(w > 0))
     if bad.size:
         raise ValueError(f"weights must be > 0; weights[{bad[0]}] = {w[bad[0]]}")
+    # A subnormal weight makes sum_j N_{j,p}(u) w_j underflow to 0 (and C(u) = 0/0).
+    tiny = np.flatnonzero(w < np.finfo(float).tiny)
+    if tiny.size:
+        raise ValueError(
+            f"weights must be at least {np.finfo(float).tiny:.3g} (normal floats); "
+            f"weights[{tiny[0]}] = {w[tiny[0]]}"
+        )
     return w
 
 
@@ -70,6 +77,10 @@ def rational_basis(knots: Any, weights: Any, degree: Any, u: Any) -> np.ndarray:
     w = _weights(weights, n)
     uu, scalar = _parameters(u)
     a, b = t[p], t[n]
+    if n < p + 1:
+        raise ValueError(f"degree {p} needs at least {p + 1} weights, got {n}")
+    if not a < b:
+        raise ValueError(f"the domain [t_p, t_n] = [{a}, {b}] has zero width")
     if uu.size and (uu.min() < a or uu.max() > b):
         bad = uu[(uu < a) | (uu > b)][0]
         raise ValueError(f"parameter u = {bad} outside the domain [{a}, {b}]")
@@ -112,7 +123,11 @@ class NURBSCurve:
         if P.ndim != 2 or P.shape[1] < 1:
             raise ValueError(f"control_points must have shape (n, dim), got {P.shape}")
         w = np.array(_weights(weights, P.shape[0]))
-        Pw = np.hstack([P * w[:, None], w[:, None]])
+        with np.errstate(over="ignore"):
+            wP = P * w[:, None]
+        if not np.all(np.isfinite(wP)):
+            raise ValueError("weights times control_points overflow: w_i P_i is too large")
+        Pw = np.hstack([wP, w[:, None]])
         self.homogeneous = BSplineCurve(Pw, knots, p)  # validates knots and counts
         P.setflags(write=False)
         w.setflags(write=False)

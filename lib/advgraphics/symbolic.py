@@ -264,7 +264,12 @@ def derivative_jumps(knots: Any, i: Any, degree: Any, at: Any) -> list[sp.Ration
     x = sp.Symbol("x")
     p = check_degree(degree)
     pieces = span_polynomials(knots, i, p, x)
-    a0 = _rational(_exact(at, 0))
+    try:
+        a0 = _rational(_exact(at, 0))
+    except TypeError:
+        raise TypeError(f"at must be a rational number, got {at!r}") from None
+    except ValueError:
+        raise ValueError(f"at must be finite, got {at!r}") from None
     left = right = sp.S.Zero
     for a, b, poly in pieces:
         if a < a0 <= b:
@@ -277,6 +282,33 @@ def derivative_jumps(knots: Any, i: Any, degree: Any, at: Any) -> list[sp.Ration
             sp.Rational(sp.diff(right, x, r).subs(x, a0) - sp.diff(left, x, r).subs(x, a0))
         )
     return jumps
+
+
+def _not_finite(value: sp.Basic) -> bool:
+    """NaN, or an infinity (sympy's, or a float one sympified)."""
+    return bool(value.has(sp.nan, sp.oo, -sp.oo, sp.zoo)) or value.is_finite is False
+
+
+def _exact_points(control_points: Any) -> list[list[sp.Basic]]:
+    """Control points as rows of sympified entries, all of one length >= 1, none NaN or inf."""
+    if isinstance(control_points, str | bytes) or not hasattr(control_points, "__len__"):
+        raise TypeError(f"control_points must be a sequence of points, got {control_points!r}")
+    rows = []
+    for i, row in enumerate(control_points):
+        if isinstance(row, str | bytes) or not hasattr(row, "__len__"):
+            raise TypeError(f"control_points[{i}] must be a sequence of coordinates, got {row!r}")
+        rows.append([sp.sympify(x) for x in row])
+    dims = {len(row) for row in rows}
+    if len(dims) > 1 or 0 in dims:
+        raise ValueError(
+            f"control_points must have shape (n, dim) with dim >= 1, got rows of lengths "
+            f"{sorted(dims)}"
+        )
+    for i, row in enumerate(rows):
+        for j, x in enumerate(row):
+            if _not_finite(x):
+                raise ValueError(f"control_points[{i}][{j}] = {x} is not a finite number")
+    return rows
 
 
 def curve_pieces(
@@ -307,12 +339,18 @@ def curve_pieces(
     """
     p = check_degree(degree)
     tt = as_exact_knots(knots, p)
-    P = sp.Matrix([[sp.sympify(x) for x in row] for row in control_points])
+    P = sp.Matrix(_exact_points(control_points))
     n = len(tt) - p - 1
     if P.rows != n:
         raise ValueError(
             f"knot count inconsistent: {P.rows} control points of degree {p} need "
             f"{P.rows + p + 1} knots (n + p + 1), got {len(tt)}"
+        )
+    if n < p + 1:
+        raise ValueError(f"degree {p} needs at least {p + 1} control points, got {n}")
+    if not tt[p] < tt[n]:
+        raise ValueError(
+            f"the domain [t_p, t_n] = [{_rational(tt[p])}, {_rational(tt[n])}] has zero width"
         )
     if weights is None:
         w = [sp.S.One] * n
@@ -325,6 +363,8 @@ def curve_pieces(
         for k, wk in enumerate(w):
             if wk.is_positive is False:
                 raise ValueError(f"weights must be > 0; weights[{k}] = {wk}")
+            if _not_finite(wk):
+                raise ValueError(f"weights[{k}] = {wk} is not a finite number")
     x = _symbol(t)
     by_span: dict[tuple, dict[int, sp.Expr]] = {}
     for i in range(n):
