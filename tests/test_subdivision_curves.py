@@ -403,3 +403,16 @@ def test_bad_input_raises_value_error(call, message):
 def test_wrong_kind_raises_type_error(call):
     with pytest.raises(TypeError, match="must be"):
         call()
+
+
+def test_flags_must_be_bools():
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    with pytest.raises(TypeError, match="keep_ends must be True or False, got 'no'"):
+        chaikin(square, 1, keep_ends="no")
+    with pytest.raises(TypeError, match="closed must be True or False, got 'yes'"):
+        greville_parameters(4, 3, 1, "yes")
+
+
+def test_two_scale_relation_rejects_a_nan_mask():
+    with pytest.raises(ValueError, match=r"mask\[0\] = nan is not a finite number"):
+        two_scale_relation(2, [np.nan, 1, 1, 1])

@@ -456,3 +456,59 @@ def test_affine_invariance_and_bounding_box(name, V, A, b):
     new = scheme(V, F, 2)[0]
     np.testing.assert_allclose(scheme(V @ A.T + b, F, 2)[0], new @ A.T + b, atol=1e-9)
     assert np.all(new >= V.min(axis=0) - 1e-9) and np.all(new <= V.max(axis=0) + 1e-9)
+
+
+def test_faces_that_are_not_index_lists():
+    V, _ = tetrahedron()
+    for scheme in (catmull_clark, loop, doo_sabin):
+        with pytest.raises(ValueError, match="faces must be a list of index lists"):
+            scheme(V, [0, 1, 2])
+
+
+def test_doo_sabin_refuses_a_non_manifold_vertex():
+    # two closed tetrahedra sharing vertex 0: every edge has two faces, but the faces
+    # around vertex 0 form two fans
+    V, F = tetrahedron()
+    V2 = np.vstack([V, V[1:] + np.array([0, 0, 4])])
+    F2 = np.vstack([F, np.where(F == 0, 0, F + 3)])
+    with pytest.raises(ValueError, match="non-manifold vertex 0: its faces form more than one fan"):
+        doo_sabin(V2, F2)
+
+
+def test_loop_beta_needs_a_valence():
+    for bad in (0, 1, -3, 2.5):
+        with pytest.raises(ValueError, match=r"n \(a valence\) must be a whole number >= 2"):
+            loop_beta(bad)
+    with pytest.raises(ValueError, match="n contains NaN"):
+        loop_beta([3, np.nan])
+    assert loop_beta(6) == pytest.approx(1 / 16)
+
+
+def test_triangulate_checks_its_faces():
+    with pytest.raises(ValueError, match=r"\(F, k\) array with k >= 3, got shape \(3,\)"):
+        triangulate([0, 1, 2])
+    with pytest.raises(ValueError, match=r"k >= 3, got shape \(1, 2\)"):
+        triangulate([[0, 1]])
+    with pytest.raises(ValueError, match="face indices must be integers"):
+        triangulate([[0.5, 1, 2]])
+    with pytest.raises(ValueError, match="faces must be an"):
+        triangulate([[0, 1, 2, 3], [0, 1, 2]])
+
+
+def test_draw_mesh_checks_its_input_and_shades_degenerate_faces():
+    import matplotlib.pyplot as plt
+
+    from advgraphics.subdivision.meshes import draw_mesh
+
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    with pytest.raises(ValueError, match="face index 3 out of range for 3 vertices"):
+        draw_mesh(ax, np.eye(3), [[0, 1, 3]])
+    with pytest.raises(ValueError, match="the mesh has no faces"):
+        draw_mesh(ax, np.eye(3), [])
+    with pytest.raises(ValueError, match="vertices contains NaN"):
+        draw_mesh(ax, np.full((3, 3), np.nan), [[0, 1, 2]])
+    # a face of zero area (all corners at one point) is drawn, unlit, without a warning
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 2, 2], [2, 2, 2], [2, 2, 2.0]])
+    draw_mesh(ax, V, [[0, 1, 2], [3, 4, 5]])
+    plt.close(fig)

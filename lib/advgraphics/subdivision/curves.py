@@ -127,6 +127,8 @@ def chaikin(points: Any, levels: int = 1, closed: bool = False, *, keep_ends: bo
     """
     levels = check_count(levels, "levels")
     pts = _as_polygon(points, 3, closed, "Chaikin")
+    if not isinstance(keep_ends, bool | np.bool_):
+        raise TypeError(f"keep_ends must be True or False, got {keep_ends!r}")
     if keep_ends and closed:
         raise ValueError("keep_ends applies to open polygons only; a closed one has no ends")
     for _ in range(levels):
@@ -231,6 +233,8 @@ def greville_parameters(n: int, degree: int, levels: int = 0, closed: bool = Fal
     if degree < 1:
         raise ValueError(f"degree must be at least 1, got {degree}")
     levels = check_count(levels, "levels")
+    if not isinstance(closed, bool | np.bool_):
+        raise TypeError(f"closed must be True or False, got {closed!r}")
     h = 2.0**-levels
     if closed:
         m = n * 2**levels
@@ -368,6 +372,9 @@ def two_scale_relation(degree: int, mask: Any = None, t: sp.Symbol | None = None
         raise ValueError(f"degree must be at least 1, got {degree}")
     t = sp.Symbol("t") if t is None else t
     masks = refinement_mask(degree) if mask is None else [sp.nsimplify(m) for m in mask]
+    for k, m in enumerate(masks):
+        if m.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+            raise ValueError(f"mask[{k}] = {m} is not a finite number")
     N = basis_piecewise(list(range(degree + 2)), 0, degree, t)
     halves = [N.subs(t, 2 * t - k) for k in range(len(masks))]
     rows = []

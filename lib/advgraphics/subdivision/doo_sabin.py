@@ -59,6 +59,15 @@ def _step(t: MeshTables) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     for _ in range(int(valence.max()) - 1):
         ring.append(t.twin[t.prev_corner[ring[-1]]])
     ring = np.stack(ring, axis=1)  # (V, max valence); entries past a vertex's valence unused
+    # Around a manifold vertex the walk meets its first corner again only after all of
+    # them; sooner means its faces form several fans (two cones touching at a point).
+    early = (ring[:, 1:] == first[:, None]) & (np.arange(1, ring.shape[1]) < valence[:, None])
+    if np.any(early):
+        v = int(np.flatnonzero(early.any(axis=1))[0])
+        raise ValueError(
+            f"non-manifold vertex {v}: its faces form more than one fan around it; "
+            "doo_sabin needs one ring of faces at every vertex"
+        )
     keep = np.arange(ring.shape[1]) < valence[:, None]
     v_flat, v_sizes = ring[keep], valence
     flat = np.concatenate([f_flat, e_flat, v_flat])

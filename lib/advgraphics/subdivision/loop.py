@@ -25,14 +25,20 @@ from typing import Any
 import numpy as np
 
 from advgraphics.subdivision.mesh import MeshTables, boundary_neighbours, mesh_tables, scatter_sum
-from advgraphics.validation import check_count
+from advgraphics.validation import as_finite_array, check_count
 
 __all__ = ["loop", "loop_beta", "loop_limit"]
 
 
 def loop_beta(n: Any) -> np.ndarray:
-    """Loop's original vertex weight β(n) (see the module docstring), elementwise."""
-    n = np.asarray(n, dtype=float)
+    """Loop's original vertex weight β(n) (see the module docstring), elementwise.
+
+    ``n`` is a valence: whole numbers >= 2 (a vertex of a triangle has two neighbours).
+    """
+    n = as_finite_array(n, "n")
+    if np.any(n != np.round(n)) or np.any(n < 2):
+        bad = n[(n != np.round(n)) | (n < 2)].flat[0]
+        raise ValueError(f"n (a valence) must be a whole number >= 2, got {bad}")
     return (5 / 8 - (3 / 8 + np.cos(2 * np.pi / n) / 4) ** 2) / n
 
 

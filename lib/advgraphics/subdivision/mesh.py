@@ -106,7 +106,10 @@ def _faces_flat(faces: Any, n_vertices: int) -> tuple[np.ndarray, np.ndarray, bo
             faces = list(faces)
         except TypeError:
             raise ValueError("faces must be a list of index lists or an (F, k) array") from None
-        sizes = np.fromiter((len(f) for f in faces), dtype=np.int64, count=len(faces))
+        try:
+            sizes = np.fromiter((len(f) for f in faces), dtype=np.int64, count=len(faces))
+        except TypeError:  # an entry that is not a list of indices (faces=[0, 1, 2])
+            raise ValueError("faces must be a list of index lists or an (F, k) array") from None
         try:
             items = np.asarray([i for f in faces for i in f])
         except (TypeError, ValueError):

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from advgraphics.validation import check_count, check_positive
+from advgraphics.subdivision.mesh import _faces_flat
+from advgraphics.validation import as_finite_array, check_count, check_positive
 
 _LIGHT = np.array([0.4, -0.5, 0.8]) / np.linalg.norm([0.4, -0.5, 0.8])
 
@@ -82,7 +83,14 @@ def grid(m: int = 4, n: int = 4, *, seed: int | None = None) -> tuple[np.ndarray
 
 def triangulate(faces: np.ndarray) -> np.ndarray:
     """Split every face of an (F, k) array into k - 2 triangles (a fan from corner 0)."""
-    faces = np.asarray(faces)
+    try:
+        faces = np.asarray(faces)
+    except ValueError:  # ragged lists
+        raise ValueError("faces must be an (F, k) array of vertex indices, k >= 3") from None
+    if faces.ndim != 2 or faces.shape[1] < 3:
+        raise ValueError(f"faces must be an (F, k) array with k >= 3, got shape {faces.shape}")
+    if faces.size and not np.issubdtype(faces.dtype, np.integer):
+        raise ValueError(f"face indices must be integers, got dtype {faces.dtype}")
     k = faces.shape[1]
     return np.concatenate([faces[:, [0, s, s + 1]] for s in range(1, k - 1)])
 
@@ -108,13 +116,18 @@ def draw_mesh(ax, vertices, faces, *, color=None, edges=True, alpha=1.0, title=N
 
     from advgraphics.plotting import COLORS
 
-    V = np.asarray(vertices, dtype=float)
+    V = as_finite_array(vertices, "vertices")
+    if V.ndim != 2 or V.shape[1] != 3:
+        raise ValueError(f"vertices must have shape (V, 3), got {V.shape}")
+    _faces_flat(faces, len(V))  # indices in range, faces of >= 3 vertices, at least one
     polys = [V[list(f)] for f in faces]
     # Flat shading from a fixed light: brightness from the face normal (Newell's method).
     normals = np.array(
         [np.cross(p - p.mean(axis=0), np.roll(p, -1, axis=0) - p).sum(axis=0) for p in polys]
     )
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    length = np.linalg.norm(normals, axis=1, keepdims=True)
+    # a face of zero area has no normal: it gets the unlit shade
+    normals = np.divide(normals, length, out=np.zeros_like(normals), where=length > 0)
     shade = 0.45 + 0.55 * np.clip(normals @ _LIGHT, 0, 1)
     base = np.array(to_rgb(color or COLORS["curve"]))
     facecolors = np.clip(base[None] * shade[:, None] + (1 - shade[:, None]) * 0.08, 0, 1)
