@@ -48,3 +48,32 @@ def test_discriminant_input_is_checked():
         discriminant_textbook([1, 0, 0], [1, 0, 0], 0.0)
     with pytest.raises(ValueError, match="one ray"):
         discriminant_exact(np.zeros((2, 3)), np.ones((2, 3)))
+
+
+def test_nan_and_bad_digits_are_rejected():
+    with pytest.raises(ValueError, match="value is NaN"):
+        relative_error(np.nan, 1)
+    with pytest.raises(ValueError, match="exact must be finite"):
+        relative_error(1.0, np.nan)
+    assert relative_error(np.inf, 1) == np.inf
+    for bad, error in ((0, ValueError), (2.5, TypeError)):
+        with pytest.raises(error, match="digits must be"):
+            relative_error(1.0, 1, digits=bad)
+        with pytest.raises(error, match="digits must be"):
+            discriminant_exact([3, 0.5, 0], [-1, 0, 0], digits=bad)
+        with pytest.raises(error, match="digits must be"):
+            position_error([3, 0, 0], [-1, 0, 0], 2.0, [1, 0, 0], digits=bad)
+    with pytest.raises(ValueError, match="t is NaN"):
+        position_error([3, 0, 0], [-1, 0, 0], np.nan, [1, 0, 0])
+    with pytest.raises(ValueError, match="point must be finite"):
+        position_error([3, 0, 0], [-1, 0, 0], 2.0, [1, np.nan, 0])
+    with pytest.raises(ValueError, match=r"point must be three coordinates"):
+        position_error([3, 0, 0], [-1, 0, 0], 2.0, [1, 0])
+
+
+def test_discriminants_that_overflow_raise():
+    E, D = [1e100, 1e100, 0], [1e100, -1e100, 0]
+    with pytest.raises(ValueError, match="the textbook form b² - 4ac overflows a float for ray 0"):
+        discriminant_textbook(E, D)
+    with pytest.raises(ValueError, match=r"4a \(r - l\)\(r \+ l\) overflows a float for ray 0"):
+        discriminant_closest_approach(E, D)

@@ -447,3 +447,42 @@ def test_library_exact_oracle_matches_the_tests_own():
             assert mine[2] == theirs[2] and abs(mine[0] - theirs[0]) < 1e-50
     with pytest.raises(ValueError, match="takes one ray"):
         intersect_cylinder_exact(np.zeros((2, 3)), np.ones((2, 3)))
+
+
+def test_five_step_far_ray_through_the_axis_has_a_normal():
+    # E + tD rounds onto the axis (x = y = 0): the radial normal comes from the ray's
+    # direction instead of a division by zero
+    hit = intersect_cylinder_five_step([1e100, 1e100, 1e100], [-1, -1, -1])
+    assert hit.part == Part.SIDE
+    np.testing.assert_allclose(hit.normal, [math.sqrt(0.5), math.sqrt(0.5), 0.0])
+
+
+def test_textbook_versions_refuse_rays_whose_discriminant_overflows():
+    from advgraphics.raytrace import cylinder_candidates
+
+    E, D = [1e100, 0, 0.5], [-1e100, 0, 0]
+    with pytest.raises(ValueError, match="the textbook formulas overflow for this ray"):
+        intersect_cylinder_five_step(E, D)
+    with pytest.raises(ValueError, match=r"rays\[0\]: the textbook formulas overflow"):
+        cylinder_candidates(E, D)
+    assert intersect_cylinder(E, D).t == pytest.approx(1.0)
+
+
+def test_candidates_of_nearly_flat_rays_need_no_overflow():
+    from advgraphics.raytrace import cylinder_candidates
+
+    # the cap planes are crossed beyond the float range: t3, t4 = ±inf, off the caps
+    for D in ([-1, 0, 1e-310], [-1, 1e-310, 1e-310], [1e-100, 1e-100, 5e-324]):
+        E = [3, 0, 0.5] if D[0] == -1 else [0, 0, 0.5]
+        cand = cylinder_candidates(E, D)
+        assert cand.winner in (0, 1)
+        assert not cand.on_surface[2:].any()
+        assert cand.t[cand.winner] == intersect_cylinder_five_step(E, D).t
+
+
+def test_exact_version_needs_positive_integer_digits():
+    from advgraphics.raytrace.cylinder import intersect_cylinder_exact
+
+    for bad, error in ((0, ValueError), (-5, ValueError), (2.5, TypeError)):
+        with pytest.raises(error, match="digits must be"):
+            intersect_cylinder_exact([3, 0, 0.5], [-1, 0, 0], digits=bad)

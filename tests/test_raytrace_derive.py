@@ -70,3 +70,13 @@ def test_discriminant_expands():
 def test_not_a_quadric():
     with pytest.raises(ValueError, match="not a quadric: degree 4"):
         quadratic_coefficients(derive.x**4 - 1)
+
+
+def test_quadratic_coefficients_rejects_what_is_not_a_polynomial():
+    x = derive.x
+    for implicit in (sp.sin(x), 1 / x, sp.sqrt(x)):
+        with pytest.raises(ValueError, match="not a polynomial in t"):
+            quadratic_coefficients(implicit)
+    with pytest.raises(TypeError, match="implicit must be a sympy expression"):
+        quadratic_coefficients("x**2")
+    assert quadratic_coefficients(5) == (0, 0, 5)

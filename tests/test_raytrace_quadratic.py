@@ -67,3 +67,13 @@ def test_bad_coefficients(roots):
         roots(1.0, np.nan, 1.0)
     with pytest.raises(ValueError, match="do not match"):
         roots([1.0, 1.0], [1.0, 2.0, 3.0], 0.0)
+
+
+@pytest.mark.parametrize("roots", [roots_textbook, roots_stable])
+def test_overflow_raises_instead_of_warning(roots):
+    with pytest.raises(ValueError, match="b² - 4ac overflows a float"):
+        roots(1, 1e200, 1)
+    with pytest.raises(ValueError, match="b² - 4ac overflows a float"):
+        roots(1e300, 1e300, -1e300)
+    with pytest.raises(ValueError, match="a root overflows a float"):
+        roots(5e-324, 1, 0)

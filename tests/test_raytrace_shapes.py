@@ -274,3 +274,27 @@ def test_sphere_at_any_scale(E, D, C, r, t_min):
 @given(E=any_vec, D=any_dir, Q=any_vec, N=any_dir, t_min=any_t_min)
 def test_plane_at_any_scale(E, D, Q, N, t_min):
     check_valid_hit(intersect_plane(E, D, Q, N, t_min), t_min)
+
+
+def test_point_at_checks_its_rays():
+    from advgraphics.raytrace.rays import point_at
+
+    np.testing.assert_array_equal(
+        point_at([1, 2, 3], [1, 0, 0], [0.0, 2.0]), [[1, 2, 3], [3, 2, 3]]
+    )
+    with pytest.raises(ValueError, match="origins contains NaN"):
+        point_at([np.nan, 0, 0], [1, 0, 0], 1.0)
+    with pytest.raises(ValueError, match="directions must be 3-vectors"):
+        point_at([0, 0, 0], [1, 0], 1.0)
+    with pytest.raises(ValueError, match="do not match"):
+        point_at(np.zeros((2, 3)), np.ones((3, 3)), 1.0)
+    with pytest.raises(ValueError, match="t contains inf"):
+        point_at([0, 0, 0], [1, 0, 0], np.inf)
+
+
+def test_coordinates_must_be_numbers_not_strings_or_bools():
+    for bad in ("1", True):
+        with pytest.raises(ValueError, match="radius must be a number"):
+            intersect_sphere([3, 0, 0], [-1, 0, 0], radius=bad)
+        with pytest.raises(ValueError, match="zmax must be a number"):
+            intersect_cylinder([3, 0, 0.5], [-1, 0, 0], zmax=bad)

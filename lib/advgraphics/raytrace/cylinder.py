@@ -36,6 +36,7 @@ from advgraphics.raytrace.rays import (
     check_radius,
     check_t_min,
 )
+from advgraphics.validation import check_count
 
 __all__ = [
     "CHUNK",
@@ -58,6 +59,11 @@ CHUNK = 8192
 _FAR = 1e300
 # Farther than this along a unit direction no hit can lie (coordinates <= 1e100).
 _REACH = 1e200
+
+_TEXTBOOK_OVERFLOW = (
+    "the textbook formulas overflow for this ray: b² - 4ac is not a finite float "
+    "(|E| |D| or r |D| beyond about 1e150); intersect_cylinder has no such limit"
+)
 
 
 def check_cylinder(radius: Any, zmin: Any, zmax: Any, t_min: Any) -> tuple[float, ...]:
@@ -374,9 +380,13 @@ def intersect_cylinder_five_step(
     a = xD * xD + yD * yD
     b = 2.0 * (xE * xD + yE * yD)
     c = xE * xE + yE * yE - r * r
+    t_entry = math.nan  # the smaller root, if any
     if a != 0.0:
         disc = b * b - 4.0 * a * c
+        if not math.isfinite(disc):
+            raise ValueError(_TEXTBOOK_OVERFLOW)
         if disc >= 0.0:
+            t_entry = (-b - math.sqrt(disc)) / (2.0 * a)
             s = math.sqrt(disc)
             for ti in ((-b - s) / (2.0 * a), (-b + s) / (2.0 * a)):
                 # (2) on the finite cylinder?
@@ -399,6 +409,11 @@ def intersect_cylinder_five_step(
     if part == Part.SIDE:
         x, y = xE + ti * xD, yE + ti * yD
         rho = math.hypot(x, y)
+        if rho == 0.0:
+            # E + tD rounded onto the axis (an origin far away on a line through it):
+            # the radial normal there is -/+ the ray's xy direction at entry / exit
+            s = -1.0 if ti == t_entry else 1.0
+            x, y, rho = s * xD, s * yD, math.sqrt(a)
         normal = np.array([x / rho, y / rho, 0.0])
     else:
         normal = np.array([0.0, 0.0, 1.0 if part == Part.TOP else -1.0])
@@ -472,7 +487,11 @@ def cylinder_candidates(
     b = 2.0 * (xE * xD + yE * yD)
     c = xE * xE + yE * yE - r * r
     real = a != 0
-    disc = b * b - 4.0 * a * c
+    with np.errstate(over="ignore", invalid="ignore"):
+        disc = b * b - 4.0 * a * c
+    if not np.all(np.isfinite(disc[real])):
+        k = int(np.flatnonzero(real & ~np.isfinite(disc))[0])
+        raise ValueError(f"rays[{k}]: {_TEXTBOOK_OVERFLOW}")
     real &= disc >= 0
     s = np.sqrt(disc[real])
     t[real, 0] = (-b[real] - s) / (2.0 * a[real])
@@ -480,17 +499,21 @@ def cylinder_candidates(
     exists[:, 0] = exists[:, 1] = real
     # (3) the cap planes, where z_D ≠ 0 (no division otherwise)
     crossing = zD != 0
-    t[crossing, 2] = (z0 - zE[crossing]) / zD[crossing]
-    t[crossing, 3] = (z1 - zE[crossing]) / zD[crossing]
-    exists[:, 2] = exists[:, 3] = crossing
-    # (2) and (3): on the finite surface? Evaluated at the existing candidates only.
-    ts = np.where(exists, t, 0.0)
-    x = xE[:, None] + ts * xD[:, None]
-    y = yE[:, None] + ts * yD[:, None]
-    z = zE[:, None] + ts * zD[:, None]
+    # A nearly flat ray (|z_D| < 1e-300, say) crosses a cap plane beyond the float range:
+    # t = ±inf, and the point there, x² + y² = inf (or NaN), is off the cap, as it should be.
+    with np.errstate(over="ignore", invalid="ignore"):
+        t[crossing, 2] = (z0 - zE[crossing]) / zD[crossing]
+        t[crossing, 3] = (z1 - zE[crossing]) / zD[crossing]
+        exists[:, 2] = exists[:, 3] = crossing
+        # (2) and (3): on the finite surface? Evaluated at the existing candidates only.
+        ts = np.where(exists, t, 0.0)
+        x = xE[:, None] + ts * xD[:, None]
+        y = yE[:, None] + ts * yD[:, None]
+        z = zE[:, None] + ts * zD[:, None]
     on_surface = np.empty((n, 4), dtype=bool)
     on_surface[:, :2] = (z0 <= z[:, :2]) & (z[:, :2] <= z1)
-    on_surface[:, 2:] = x[:, 2:] ** 2 + y[:, 2:] ** 2 <= r * r
+    with np.errstate(over="ignore", invalid="ignore"):
+        on_surface[:, 2:] = x[:, 2:] ** 2 + y[:, 2:] ** 2 <= r * r
     on_surface &= exists
     # (4) in front of t_min
     in_front = exists & (t >= tm)
@@ -533,6 +556,7 @@ def intersect_cylinder_exact(
     import mpmath
 
     r, z0, z1, tm = check_cylinder(radius, zmin, zmax, t_min)
+    digits = check_count(digits, "digits", minimum=1)
     E_, D_, shape = as_rays(E, D)
     if shape != ():
         raise ValueError(f"the exact version takes one ray, shape (3,), got {shape} rays")

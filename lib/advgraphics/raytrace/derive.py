@@ -8,6 +8,8 @@ the substitution and the collecting, so the pages show derived, not typed, formu
 
 from __future__ import annotations
 
+import numbers
+
 import sympy as sp
 
 __all__ = [
@@ -60,10 +62,21 @@ def quadratic_coefficients(implicit: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr
 
     Raises
     ------
+    TypeError
+        If ``implicit`` is not a sympy expression (or a number).
     ValueError
         If F(E + tD) is not a polynomial of degree at most 2 in t.
     """
-    poly = sp.Poly(sp.expand(substitute_ray(implicit)), t)
+    if isinstance(implicit, numbers.Number) and not isinstance(implicit, bool):
+        implicit = sp.sympify(implicit)
+    if not isinstance(implicit, sp.Expr):
+        raise TypeError(f"implicit must be a sympy expression in x, y, z, got {implicit!r}")
+    try:
+        poly = sp.Poly(sp.expand(substitute_ray(implicit)), t)
+    except sp.PolynomialError:
+        raise ValueError(
+            f"the surface is not a quadric: F(E + tD) is not a polynomial in t ({implicit})"
+        ) from None
     if poly.degree() > 2:
         raise ValueError(f"the surface is not a quadric: degree {poly.degree()} in t")
     coeffs = [sp.factor(cf) for cf in poly.all_coeffs()]

@@ -32,7 +32,10 @@ def _coefficients(a: Any, b: Any, c: Any) -> tuple[np.ndarray, ...]:
         ) from None
     if np.any(a == 0):
         raise ValueError("a must be non-zero (a = 0 is a linear equation, not a quadratic)")
-    disc = b * b - 4 * a * c
+    with np.errstate(over="ignore", invalid="ignore"):
+        disc = b * b - 4 * a * c
+    if not np.all(np.isfinite(disc)):
+        raise ValueError("b² - 4ac overflows a float for these coefficients")
     if np.any(disc < 0):
         raise ValueError("b² - 4ac < 0: no real roots")
     return a, b, c, disc
@@ -49,11 +52,20 @@ def roots_textbook(a: Any, b: Any, c: Any) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     ValueError
-        If a = 0, the discriminant is negative, or a value is not finite.
+        If a = 0, the discriminant is negative, a value is not finite, or b² - 4ac
+        or a root overflows.
     """
     a, b, _, disc = _coefficients(a, b, c)
     s = np.sqrt(disc)
-    return (-b - s) / (2 * a), (-b + s) / (2 * a)
+    with np.errstate(over="ignore"):
+        roots = (-b - s) / (2 * a), (-b + s) / (2 * a)
+    return _finite_roots(roots)
+
+
+def _finite_roots(roots: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    if not (np.all(np.isfinite(roots[0])) and np.all(np.isfinite(roots[1]))):
+        raise ValueError("a root overflows a float (|root| > 1.8e308; a is too small)")
+    return roots
 
 
 def roots_stable(a: Any, b: Any, c: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -66,7 +78,8 @@ def roots_stable(a: Any, b: Any, c: Any) -> tuple[np.ndarray, np.ndarray]:
     """
     a, b, c, disc = _coefficients(a, b, c)
     q = -(b + np.copysign(np.sqrt(disc), b)) / 2
-    r1 = q / a
-    # q = 0 only if b = 0 and disc = 0, hence c = 0: the double root 0, which r1 holds
-    r2 = np.divide(c, q, out=np.array(r1, dtype=float), where=q != 0)
-    return np.minimum(r1, r2), np.maximum(r1, r2)
+    with np.errstate(over="ignore"):
+        r1 = q / a
+        # q = 0 only if b = 0 and disc = 0, hence c = 0: the double root 0, which r1 holds
+        r2 = np.divide(c, q, out=np.array(r1, dtype=float), where=q != 0)
+    return _finite_roots((np.minimum(r1, r2), np.maximum(r1, r2)))

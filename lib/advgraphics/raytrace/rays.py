@@ -174,4 +174,13 @@ def as_rays(origins: Any, directions: Any) -> tuple[np.ndarray, np.ndarray, tupl
 def point_at(origins: Any, directions: Any, t: Any) -> np.ndarray:
     """The points P(t) = E + tD, shape (..., 3); ``t`` must be finite (hits only)."""
     t = as_finite_array(t, "t")
-    return np.asarray(origins, dtype=float) + t[..., None] * np.asarray(directions, dtype=float)
+    E = _as_vectors(origins, "origins")
+    D = _as_vectors(directions, "directions")
+    try:
+        np.broadcast_shapes(E.shape[:-1], D.shape[:-1], t.shape)
+    except ValueError:
+        raise ValueError(
+            f"origins of shape {E.shape}, directions of shape {D.shape} and t of shape "
+            f"{t.shape} do not match"
+        ) from None
+    return E + t[..., None] * D
