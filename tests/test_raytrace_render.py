@@ -84,3 +84,34 @@ def test_bad_sizes():
         render(SCENE, CAMERA, 0, 8)
     with pytest.raises(TypeError, match="supersample must be an integer"):
         render(SCENE, CAMERA, 8, 8, supersample=1.5)
+
+
+@pytest.mark.parametrize(
+    "make, error, message",
+    [
+        (lambda: Light((3, -3, 5), np.nan), ValueError, "intensity must be finite"),
+        (lambda: Light((3, -3, 5), -1.0), ValueError, "intensity must be >= 0"),
+        (lambda: Light((3, np.nan, 5)), ValueError, "light position contains NaN"),
+        (lambda: Material(shininess=-1.0), ValueError, "shininess must be >= 0"),
+        (lambda: Material(diffuse=np.nan), ValueError, "diffuse must be finite"),
+        (lambda: Material(color=(1.0, 0.0)), ValueError, r"color must be three numbers"),
+        (lambda: Ground(square=0.0), ValueError, "square must be > 0"),
+        (lambda: Ground(square=np.nan), ValueError, "square must be finite"),
+        (lambda: Scene(("abc",), Light((3, -3, 5))), TypeError, r"shapes\[0\] must be a"),
+        (lambda: Scene((), (3, -3, 5)), TypeError, "light must be a Light"),
+        (lambda: Scene((), Light((3, -3, 5)), (np.nan, 0, 0)), ValueError, "background contains"),
+        (lambda: render(None, CAMERA, 4, 3), TypeError, "scene must be a Scene"),
+        (lambda: render(SCENE, None, 4, 3), TypeError, "camera must be a Camera"),
+        (lambda: camera_rays("camera", 4, 3), TypeError, "camera must be a Camera"),
+    ],
+)
+def test_bad_scenes_raise(make, error, message):
+    with pytest.raises(error, match=message):
+        make()
+
+
+def test_a_light_on_a_visible_surface_point_needs_no_division_by_zero():
+    # the light sits on the ground where a pixel ray hits it: that point has no
+    # direction to the light and is simply not lit
+    image = render(Scene((Ground(),), Light((0, 0, 0))), Camera((0, -6, 3), (0, 0, 0)), 9, 9)
+    assert np.all(np.isfinite(image))

@@ -17,7 +17,19 @@ from advgraphics.raytrace.plane import intersect_plane
 from advgraphics.raytrace.rays import Hit, as_point, check_coordinate, check_t_min
 from advgraphics.raytrace.sphere import intersect_sphere
 from advgraphics.raytrace.transform import intersect_cylinder_between
-from advgraphics.validation import check_count
+from advgraphics.validation import as_finite_array, check_count
+
+
+def _check_non_negative(value: Any, name: str) -> None:
+    if check_coordinate(value, name) < 0:
+        raise ValueError(f"{name} must be >= 0, got {value!r}")
+
+
+def _check_color(value: Any, name: str) -> None:
+    rgb = as_finite_array(value, name)
+    if rgb.shape != (3,):
+        raise ValueError(f"{name} must be three numbers (r, g, b), got shape {rgb.shape}")
+
 
 __all__ = [
     "Camera",
@@ -41,6 +53,11 @@ class Material:
     diffuse: float = 0.85
     specular: float = 0.35
     shininess: float = 40.0
+
+    def __post_init__(self) -> None:
+        _check_color(self.color, "color")
+        for name in ("ambient", "diffuse", "specular", "shininess"):
+            _check_non_negative(getattr(self, name), name)
 
 
 @dataclass(frozen=True)
@@ -77,6 +94,14 @@ class Ground:
     material: Material = field(default_factory=lambda: Material((0.75, 0.75, 0.72), specular=0))
     dark: float = 0.55  #: brightness of the dark squares relative to the light ones
 
+    def __post_init__(self) -> None:
+        check_coordinate(self.height, "height")
+        if check_coordinate(self.square, "square") <= 0:
+            raise ValueError(f"square must be > 0, got {self.square!r}")
+        _check_non_negative(self.dark, "dark")
+        if not isinstance(self.material, Material):
+            raise TypeError(f"material must be a Material, got {self.material!r}")
+
     def intersect(self, E: np.ndarray, D: np.ndarray, t_min: float) -> Hit:
         return intersect_plane(E, D, (0.0, 0.0, self.height), (0.0, 0.0, 1.0), t_min)
 
@@ -94,6 +119,10 @@ class Light:
     position: tuple[float, float, float]
     intensity: float = 1.0
 
+    def __post_init__(self) -> None:
+        as_point(self.position, "light position")
+        _check_non_negative(self.intensity, "intensity")
+
 
 @dataclass(frozen=True)
 class Scene:
@@ -102,6 +131,20 @@ class Scene:
     shapes: tuple[Any, ...]
     light: Light
     background: tuple[float, float, float] = (0.80, 0.87, 0.95)
+
+    def __post_init__(self) -> None:
+        for k, shape in enumerate(self.shapes):
+            if not (
+                hasattr(shape, "intersect")
+                and isinstance(getattr(shape, "material", None), Material)
+            ):
+                raise TypeError(
+                    f"shapes[{k}] must be a Cylinder, Sphere or Ground (a shape with "
+                    f"intersect() and a Material), got {shape!r}"
+                )
+        if not isinstance(self.light, Light):
+            raise TypeError(f"light must be a Light, got {self.light!r}")
+        _check_color(self.background, "background")
 
 
 @dataclass(frozen=True)
@@ -124,6 +167,8 @@ def camera_rays(camera: Camera, width: int, height: int) -> tuple[np.ndarray, np
     directions : ndarray, shape (height, width, 3)
         Through pixel (row, column), row 0 at the top; not unit length.
     """
+    if not isinstance(camera, Camera):
+        raise TypeError(f"camera must be a Camera, got {camera!r}")
     width = check_count(width, "width", minimum=1)
     height = check_count(height, "height", minimum=1)
     eye = as_point(camera.eye, "eye")
@@ -201,6 +246,8 @@ def render(
     reflection of l about n, v the unit vector to the eye and s = 0 in shadow, 1
     otherwise (Phong 1975; Whitted 1980).
     """
+    if not isinstance(scene, Scene):
+        raise TypeError(f"scene must be a Scene, got {scene!r}")
     t_min = check_t_min(t_min)
     s = check_count(supersample, "supersample", minimum=1)
     eye, D = camera_rays(camera, width * s, height * s)
@@ -215,7 +262,9 @@ def render(
     n = normal[hit]
     n = np.where((np.einsum("ij,ij->i", n, Dh) > 0)[:, None], -n, n)  # face the viewer
     to_light = light - P
-    l = to_light / np.linalg.norm(to_light, axis=1, keepdims=True)
+    dist = np.linalg.norm(to_light, axis=1, keepdims=True)
+    # a point at the light itself has no direction to it: l = 0, so it is not lit
+    l = np.divide(to_light, dist, out=np.zeros_like(to_light), where=dist > 0)
     cos_l = np.einsum("ij,ij->i", n, l)
     lit = cos_l > 0
     if shadows:
