@@ -298,3 +298,11 @@ def test_coordinates_must_be_numbers_not_strings_or_bools():
             intersect_sphere([3, 0, 0], [-1, 0, 0], radius=bad)
         with pytest.raises(ValueError, match="zmax must be a number"):
             intersect_cylinder([3, 0, 0.5], [-1, 0, 0], zmax=bad)
+
+
+def test_cylinder_between_names_base_top_and_origins_when_too_far_apart():
+    # every coordinate given is within the limit; their differences are not
+    with pytest.raises(ValueError, match=r"base and top must be at most 1e\+100 apart"):
+        intersect_cylinder_between([0, 0, 0], [1, 0, 0], (0, 0, -1e100), (0, 0, 1e100))
+    with pytest.raises(ValueError, match=r"origins must lie within 1e\+100 of base"):
+        intersect_cylinder_between([1e100, 0, 0], [-1, 0, 0], (-1e100, 0, 0), (-1e100, 0, 1))

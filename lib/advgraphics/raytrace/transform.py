@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from advgraphics.raytrace.cylinder import intersect_cylinder
-from advgraphics.raytrace.rays import Hit, Part, as_point, as_rays
+from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_point, as_rays
 
 __all__ = ["Frame", "intersect_cylinder_between"]
 
@@ -93,8 +93,13 @@ def intersect_cylinder_between(
     height = float(np.linalg.norm(axis))
     if height == 0:
         raise ValueError("base and top must differ (the axis has zero length)")
+    # The local frame's coordinates obey the same limit as the world's.
+    if height > COORDINATE_LIMIT:
+        raise ValueError(f"base and top must be at most {COORDINATE_LIMIT:g} apart, got {height:g}")
     frame = Frame.along(b, axis)
     E, D, shape = as_rays(origins, directions)
+    if len(E) and np.max(np.linalg.norm(E - b, axis=-1)) > COORDINATE_LIMIT:
+        raise ValueError(f"origins must lie within {COORDINATE_LIMIT:g} of base")
     hit = intersect_cylinder(
         frame.points_to_local(E), frame.vectors_to_local(D), radius, 0.0, height, t_min
     )
