@@ -88,3 +88,29 @@ def test_animation_needs_caption_and_alt():
     with pytest.raises(ValueError, match="caption and non-empty alt"):
         plotting.animation(fig, lambda k: None, frames=2, caption="", alt="x")
     plt.close(fig)
+
+
+def test_texts_must_be_strings():
+    for caption, alt in ((None, "alt"), ("caption", None), (5, "alt")):
+        with pytest.raises(TypeError, match=r"(caption|alt) must be a string"):
+            plotting.cell_metadata(caption, alt)
+    with pytest.raises(TypeError, match="name must be a string"):
+        plotting.cell_metadata("caption", "alt", name=5)
+
+
+def test_animation_checks_caption_and_interval():
+    fig, _ = plotting.figure()
+    with pytest.raises(TypeError, match="caption must be a string"):
+        plotting.animation(fig, lambda frame: None, 2, caption=None, alt="alt")
+    with pytest.raises(ValueError, match="interval must be at least 1, got 0"):
+        plotting.animation(fig, lambda frame: None, 2, caption="c", alt="a", interval=0)
+    plt.close(fig)
+
+
+def test_points_with_nan_are_rejected():
+    fig, ax = plotting.figure()
+    with pytest.raises(ValueError, match="control points contains NaN"):
+        plotting.control_polygon(ax, [[0, np.nan], [1, 1]])
+    with pytest.raises(ValueError, match="knot positions contains NaN"):
+        plotting.knot_marks(ax, [[0, np.nan]])
+    plt.close(fig)

@@ -54,3 +54,9 @@ def test_check_positive_rejects_strings_and_bools():
     for bad in ("1", b"1", True, np.bool_(True)):
         with pytest.raises(ValueError, match="radius must be a number"):
             check_positive(bad, "radius")
+
+
+def test_as_finite_array_names_none():
+    # np.asarray(None, dtype=float) is NaN: the message must not claim a NaN was given
+    with pytest.raises(ValueError, match="x must be an array of numbers, got None"):
+        as_finite_array(None, "x")

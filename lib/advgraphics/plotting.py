@@ -43,6 +43,8 @@ import numpy as np
 from IPython.display import HTML
 from matplotlib.animation import FuncAnimation
 
+from advgraphics.validation import as_finite_array, check_count
+
 __all__ = [
     "COLORS",
     "CONTROL_POINTS",
@@ -191,7 +193,7 @@ def control_polygon(ax: Any, points: np.typing.ArrayLike, *, label: str | None =
     label : str or None
         Legend label of the polygon.
     """
-    pts = np.asarray(points, dtype=float)
+    pts = as_finite_array(points, "control points")
     if pts.ndim != 2 or pts.shape[1] not in (2, 3):
         raise ValueError(f"control points must have shape (n, 2) or (n, 3), got {pts.shape}")
     cols = pts.T
@@ -201,10 +203,16 @@ def control_polygon(ax: Any, points: np.typing.ArrayLike, *, label: str | None =
 
 def knot_marks(ax: Any, positions: np.typing.ArrayLike, *, label: str | None = "knots"):
     """Mark points of a curve (shape (m, 2)) that correspond to knots."""
-    pts = np.asarray(positions, dtype=float)
+    pts = as_finite_array(positions, "knot positions")
     if pts.ndim != 2 or pts.shape[1] != 2:
         raise ValueError(f"knot positions must have shape (m, 2), got {pts.shape}")
     ax.plot(pts[:, 0], pts[:, 1], **{**KNOTS, "marker": "D", "markersize": 5}, label=label)
+
+
+def _check_text(**texts: Any) -> None:
+    for name, text in texts.items():
+        if not isinstance(text, str):
+            raise TypeError(f"{name} must be a string, got {text!r}")
 
 
 def cell_metadata(
@@ -228,6 +236,9 @@ def cell_metadata(
     dict
         ``{"mystnb": {"figure": {...}, "image": {"alt": ...}}, ...}``
     """
+    _check_text(caption=caption, alt=alt)
+    if name is not None and not isinstance(name, str):
+        raise TypeError(f"name must be a string (a label such as 'fig-n13'), got {name!r}")
     if not caption.strip() or not alt.strip():
         raise ValueError("a figure needs both a non-empty caption and non-empty alt text")
     fig: dict[str, Any] = {"caption": caption}
@@ -287,8 +298,10 @@ def animation(
         Display it (last expression of a cell). Its HTML holds the frames as PNG
         data, so a notebook cell that shows it carries ``# NBVAL_IGNORE_OUTPUT``.
     """
+    _check_text(caption=caption, alt=alt)
     if not caption.strip() or not alt.strip():
         raise ValueError("an animation needs both a non-empty caption and non-empty alt text")
+    check_count(interval, "interval", minimum=1)
     anim = FuncAnimation(fig, update, frames=frames, interval=interval)
     player = anim.to_jshtml(default_mode="loop")
     plt.close(fig)

@@ -38,6 +38,8 @@ def as_finite_array(value: Any, name: str, *, ndim: int | None = None) -> np.nda
         If ``value`` is not numeric, has the wrong number of dimensions, or holds
         NaN or inf.
     """
+    if value is None:  # np.asarray(None, dtype=float) is NaN, which would mislead
+        raise ValueError(f"{name} must be an array of numbers, got None")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
