@@ -416,3 +416,11 @@ def test_flags_must_be_bools():
 def test_two_scale_relation_rejects_a_nan_mask():
     with pytest.raises(ValueError, match=r"mask\[0\] = nan is not a finite number"):
         two_scale_relation(2, [np.nan, 1, 1, 1])
+
+
+@pytest.mark.parametrize("scheme", [chaikin, four_point, lambda p: lane_riesenfeld(p, 3, 1, True)])
+def test_coordinates_beyond_the_limit_raise_instead_of_overflowing(scheme):
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    with pytest.raises(ValueError, match=r"points has a coordinate larger than 1e\+300"):
+        scheme(square * 1e308)
+    assert np.all(np.isfinite(scheme(square * 1e300)))

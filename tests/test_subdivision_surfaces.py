@@ -512,3 +512,22 @@ def test_draw_mesh_checks_its_input_and_shades_degenerate_faces():
     V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 2, 2], [2, 2, 2], [2, 2, 2.0]])
     draw_mesh(ax, V, [[0, 1, 2], [3, 4, 5]])
     plt.close(fig)
+
+
+@pytest.mark.parametrize("scheme", [catmull_clark, catmull_clark_limit])
+def test_vertices_beyond_the_limit_raise_instead_of_overflowing(scheme):
+    V, F = cube()
+    with pytest.raises(ValueError, match=r"vertices has a coordinate larger than 1e\+300"):
+        scheme(V * 1e308, F)
+    out = scheme(V * 1e300, F)
+    assert np.all(np.isfinite(out[0] if isinstance(out, tuple) else out))
+
+
+def test_draw_mesh_of_one_point():
+    import matplotlib.pyplot as plt
+
+    from advgraphics.subdivision.meshes import draw_mesh
+
+    fig = plt.figure()
+    draw_mesh(fig.add_subplot(projection="3d"), np.zeros((3, 3)), [[0, 1, 2]])
+    plt.close(fig)

@@ -45,6 +45,10 @@ __all__ = [
     "two_scale_relation",
 ]
 
+#: Largest magnitude accepted for a coordinate: the schemes' weighted sums (the 4-point
+#: scheme's ghost points 4 P_0 - 6 P_1 + 4 P_2 - P_3, say) then stay far from overflow.
+COORDINATE_LIMIT = 1e300
+
 #: The 4-point scheme is C1 exactly for 0 < w < W_C1_BOUND (Dyn, Levin & Gregory 1987).
 W_C1_BOUND = (np.sqrt(5.0) - 1.0) / 8.0
 
@@ -53,6 +57,11 @@ def _as_polygon(points: Any, minimum: int, closed: bool, scheme: str) -> np.ndar
     pts = as_finite_array(points, "points")
     if pts.ndim != 2 or pts.shape[1] < 1:
         raise ValueError(f"points must have shape (n, dim), got {pts.shape}")
+    if pts.size and np.abs(pts).max() > COORDINATE_LIMIT:
+        raise ValueError(
+            f"points has a coordinate larger than {COORDINATE_LIMIT:g} in magnitude; "
+            "the subdivision masks' sums would overflow"
+        )
     if not isinstance(closed, bool | np.bool_):
         raise TypeError(f"closed must be True or False, got {closed!r}")
     kind = "closed" if closed else "open"

@@ -27,7 +27,12 @@ import numpy as np
 
 from advgraphics.validation import as_finite_array
 
+#: Largest magnitude accepted for a vertex coordinate: the schemes' sums (n² S in the
+#: Catmull–Clark limit rule, say) then stay far from overflow.
+COORDINATE_LIMIT = 1e300
+
 __all__ = [
+    "COORDINATE_LIMIT",
     "MeshTables",
     "boundary_neighbours",
     "euler_characteristic",
@@ -147,6 +152,11 @@ def mesh_tables(vertices: Any, faces: Any) -> MeshTables:
     verts = as_finite_array(vertices, "vertices")
     if verts.ndim != 2 or verts.shape[1] != 3:
         raise ValueError(f"vertices must have shape (V, 3), got {verts.shape}")
+    if verts.size and np.abs(verts).max() > COORDINATE_LIMIT:
+        raise ValueError(
+            f"vertices has a coordinate larger than {COORDINATE_LIMIT:g} in magnitude; "
+            "the subdivision rules' sums would overflow"
+        )
     cv, sizes, as_list = _faces_flat(faces, len(verts))
     return tables_from_flat(verts, cv, sizes, as_list)
 

@@ -140,6 +140,8 @@ def draw_mesh(ax, vertices, faces, *, color=None, edges=True, alpha=1.0, title=N
     ax.add_collection3d(collection)
     lo, hi = V.min(axis=0), V.max(axis=0)
     centre, half = (lo + hi) / 2, (hi - lo).max() / 2
+    if half == 0:  # every vertex at one point: show it in a unit box
+        half = 1.0
     ax.set(xlim=(centre[0] - half, centre[0] + half), ylim=(centre[1] - half, centre[1] + half))
     ax.set_zlim(centre[2] - half, centre[2] + half)
     ax.set_box_aspect((1, 1, 1))
