@@ -257,3 +257,18 @@ def test_weighted_points_that_overflow_raise():
     P = [[1e10, 0], [1, 1], [2, 2], [3, 3]]
     with pytest.raises(ValueError, match="weights times control_points overflow"):
         NURBSCurve(P, [1e300] * 4, clamped_knots(4, 2), 2)
+
+
+def test_weights_too_wide_for_the_polynomial_form_raise():
+    # W(3) = w_3 = 1 exactly, but the power-basis coefficients of the last span are
+    # 9e15 and 1 - 9e15, which cancel to 0 in floating point
+    P = np.arange(8.0).reshape(4, 2)
+    w = [1, 1, 9007199254740996.0, 1]
+    c = NURBSCurve(P, w, [0, 0, 1, 2, 3, 3], 1)
+    with pytest.raises(
+        ValueError, match=r"weights span too many orders of magnitude \(from 1 to 9.01e\+15\)"
+    ):
+        c(3.0)
+    with pytest.raises(ValueError, match="weights span too many orders of magnitude"):
+        c.tangent(3.0)
+    np.testing.assert_allclose(c(0.5), (P[0] + P[1]) / 2)

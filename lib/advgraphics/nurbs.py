@@ -159,7 +159,20 @@ class NURBSCurve:
         ndarray, shape (N, dim) (shape (dim,) for a scalar ``u``)
         """
         H = self.homogeneous(u)
-        return H[..., :-1] / H[..., -1:]
+        return H[..., :-1] / self._denominator(H)
+
+    def _denominator(self, H: np.ndarray) -> np.ndarray:
+        """W(u), the last homogeneous coordinate, checked to be > 0 as it is exactly."""
+        W = H[..., -1:]
+        if np.any(W <= 0):
+            # The polynomial (power) form of C^w cancels when the weights span ~16 orders
+            # of magnitude; W(u) >= min w_i > 0 in exact arithmetic.
+            w = self.weights
+            raise ValueError(
+                "W(u) = sum_i N_i(u) w_i rounded to <= 0: the weights span too many orders "
+                f"of magnitude (from {w.min():.3g} to {w.max():.3g}) for the polynomial form"
+            )
+        return W
 
     def tangent(self, u: Any) -> np.ndarray:
         """The derivative ``C'(u) = (A'(u) - W'(u) C(u)) / W(u)`` (The NURBS Book, eq. 4.8).
@@ -170,8 +183,9 @@ class NURBSCurve:
         """
         H = self.homogeneous(u)
         dH = self.homogeneous.derivative()(u)
-        C = H[..., :-1] / H[..., -1:]
-        return (dH[..., :-1] - dH[..., -1:] * C) / H[..., -1:]
+        W = self._denominator(H)
+        C = H[..., :-1] / W
+        return (dH[..., :-1] - dH[..., -1:] * C) / W
 
     def de_boor(self, u: Any) -> list[np.ndarray]:
         """De Boor's triangle in homogeneous space, each point projected back (divided by w)."""
