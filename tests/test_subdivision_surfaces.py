@@ -531,3 +531,11 @@ def test_draw_mesh_of_one_point():
     fig = plt.figure()
     draw_mesh(fig.add_subplot(projection="3d"), np.zeros((3, 3)), [[0, 1, 2]])
     plt.close(fig)
+
+
+def test_grid_seed_must_be_a_non_negative_integer():
+    with pytest.raises(TypeError, match=r"seed must be an integer, got 1\.5"):
+        grid(2, 2, seed=1.5)
+    with pytest.raises(ValueError, match="seed must be at least 0, got -1"):
+        grid(2, 2, seed=-1)
+    np.testing.assert_array_equal(grid(2, 2, seed=3)[0], grid(2, 2, seed=3)[0])

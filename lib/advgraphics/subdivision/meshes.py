@@ -73,6 +73,8 @@ def grid(m: int = 4, n: int = 4, *, seed: int | None = None) -> tuple[np.ndarray
     h in [-1, 1) from ``np.random.default_rng(seed)`` when a seed is given.
     """
     m, n = check_count(m, "m", minimum=1), check_count(n, "n", minimum=1)
+    if seed is not None:
+        seed = check_count(seed, "seed")
     i, j = np.meshgrid(np.arange(m + 1), np.arange(n + 1), indexing="ij")
     z = np.zeros(i.shape) if seed is None else np.random.default_rng(seed).uniform(-1, 1, i.shape)
     verts = np.stack([i, j, z], axis=-1).reshape(-1, 3).astype(float)
