@@ -130,3 +130,9 @@ def test_knot_helpers_reject_bad_arguments_by_name():
         uniform_knots(4, 2, step=np.nan)
     with pytest.raises(ValueError, match="the knots overflow"):
         uniform_knots(4, 2, step=1e308)
+
+
+def test_multiplicity_of_nan_raises():
+    with pytest.raises(ValueError, match="value is NaN"):
+        multiplicity([0, 0, 1], float("nan"))
+    assert multiplicity([0, 0, 1], 0) == 2

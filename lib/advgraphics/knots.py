@@ -239,6 +239,8 @@ def find_span(knots: np.ndarray, degree: int, u: np.ndarray) -> np.ndarray:
 
 def multiplicity(knots: Any, value: Any) -> int:
     """How many times ``value`` occurs in ``knots`` (exact comparison)."""
+    if isinstance(value, numbers.Real) and value != value:  # NaN equals nothing: say so
+        raise ValueError("value is NaN; a knot value must be a number")
     return int(sum(1 for k in knots if k == value))
 
 
