@@ -47,6 +47,8 @@ def as_finite_array(value: Any, name: str, *, ndim: int | None = None) -> np.nda
         If ``value`` is not numeric, has the wrong number of dimensions, or holds
         NaN or inf.
     """
+    if value is None:  # np.asarray(None, dtype=float) is NaN, which would mislead
+        raise ValueError(f"{name} must be an array of numbers, got None")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -98,8 +100,11 @@ def check_positive(value: Any, name: str) -> float:
     Raises
     ------
     ValueError
-        If ``value`` is not a finite number greater than zero.
+        If ``value`` is not a finite number greater than zero (a string such as
+        ``"1"`` and ``True`` are not numbers here, even though ``float`` takes them).
     """
+    if isinstance(value, str | bytes | bool | np.bool_):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):

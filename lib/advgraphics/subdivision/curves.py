@@ -45,6 +45,10 @@ __all__ = [
     "two_scale_relation",
 ]
 
+#: Largest magnitude accepted for a coordinate: the schemes' weighted sums (the 4-point
+#: scheme's ghost points 4 P_0 - 6 P_1 + 4 P_2 - P_3, say) then stay far from overflow.
+COORDINATE_LIMIT = 1e300
+
 #: The 4-point scheme is C1 exactly for 0 < w < W_C1_BOUND (Dyn, Levin & Gregory 1987).
 W_C1_BOUND = (np.sqrt(5.0) - 1.0) / 8.0
 
@@ -53,6 +57,11 @@ def _as_polygon(points: Any, minimum: int, closed: bool, scheme: str) -> np.ndar
     pts = as_finite_array(points, "points")
     if pts.ndim != 2 or pts.shape[1] < 1:
         raise ValueError(f"points must have shape (n, dim), got {pts.shape}")
+    if pts.size and np.abs(pts).max() > COORDINATE_LIMIT:
+        raise ValueError(
+            f"points has a coordinate larger than {COORDINATE_LIMIT:g} in magnitude; "
+            "the subdivision masks' sums would overflow"
+        )
     if not isinstance(closed, bool | np.bool_):
         raise TypeError(f"closed must be True or False, got {closed!r}")
     kind = "closed" if closed else "open"
@@ -127,6 +136,8 @@ def chaikin(points: Any, levels: int = 1, closed: bool = False, *, keep_ends: bo
     """
     levels = check_count(levels, "levels")
     pts = _as_polygon(points, 3, closed, "Chaikin")
+    if not isinstance(keep_ends, bool | np.bool_):
+        raise TypeError(f"keep_ends must be True or False, got {keep_ends!r}")
     if keep_ends and closed:
         raise ValueError("keep_ends applies to open polygons only; a closed one has no ends")
     for _ in range(levels):
@@ -231,6 +242,8 @@ def greville_parameters(n: int, degree: int, levels: int = 0, closed: bool = Fal
     if degree < 1:
         raise ValueError(f"degree must be at least 1, got {degree}")
     levels = check_count(levels, "levels")
+    if not isinstance(closed, bool | np.bool_):
+        raise TypeError(f"closed must be True or False, got {closed!r}")
     h = 2.0**-levels
     if closed:
         m = n * 2**levels
@@ -368,6 +381,9 @@ def two_scale_relation(degree: int, mask: Any = None, t: sp.Symbol | None = None
         raise ValueError(f"degree must be at least 1, got {degree}")
     t = sp.Symbol("t") if t is None else t
     masks = refinement_mask(degree) if mask is None else [sp.nsimplify(m) for m in mask]
+    for k, m in enumerate(masks):
+        if m.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+            raise ValueError(f"mask[{k}] = {m} is not a finite number")
     N = basis_piecewise(list(range(degree + 2)), 0, degree, t)
     halves = [N.subs(t, 2 * t - k) for k in range(len(masks))]
     rows = []
