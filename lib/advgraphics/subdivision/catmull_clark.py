@@ -27,7 +27,13 @@ from typing import Any
 
 import numpy as np
 
-from advgraphics.subdivision.mesh import MeshTables, boundary_neighbours, mesh_tables, scatter_sum
+from advgraphics.subdivision.mesh import (
+    MeshTables,
+    boundary_neighbours,
+    mesh_tables,
+    scatter_sum,
+    subdivide_levels,
+)
 from advgraphics.validation import check_count
 
 __all__ = ["catmull_clark", "catmull_clark_limit"]
@@ -97,14 +103,7 @@ def catmull_clark(vertices: Any, faces: Any, levels: int = 1) -> tuple[np.ndarra
     """
     levels = check_count(levels, "levels")
     t = mesh_tables(vertices, faces)
-    if levels == 0:
-        return t.vertices.copy(), t.faces_out()
-    as_list = t.as_list
-    for level in range(levels):
-        V, F = _step(t)
-        if level + 1 < levels:
-            t = mesh_tables(V, F)
-    return V, F.tolist() if as_list else F
+    return subdivide_levels(t, _step, levels)
 
 
 def catmull_clark_limit(vertices: Any, faces: Any) -> np.ndarray:

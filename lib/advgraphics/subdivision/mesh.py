@@ -20,6 +20,7 @@ or a repeated vertex, an index out of range, or a vertex that no face uses is a
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,6 +39,7 @@ __all__ = [
     "euler_characteristic",
     "mesh_tables",
     "scatter_sum",
+    "subdivide_levels",
     "tables_from_flat",
 ]
 
@@ -253,3 +255,21 @@ def euler_characteristic(vertices: Any, faces: Any) -> int:
     """V - E + F of a mesh (2 for a sphere-like closed mesh, 0 for a torus)."""
     t = mesh_tables(vertices, faces)
     return t.n_vertices - len(t.edges) + t.n_faces
+
+
+def subdivide_levels(
+    t: MeshTables, step: Callable[[MeshTables], tuple[np.ndarray, np.ndarray]], levels: int
+) -> tuple[np.ndarray, Any]:
+    """Apply one level of a scheme, ``step(tables) -> (V, F)``, ``levels`` times.
+
+    The tables of each new level are built from the previous level's output; the
+    faces come back in the form the caller gave (list of lists or array).
+    """
+    if levels == 0:
+        return t.vertices.copy(), t.faces_out()
+    as_list = t.as_list
+    for level in range(levels):
+        V, F = step(t)
+        if level + 1 < levels:
+            t = mesh_tables(V, F)
+    return V, F.tolist() if as_list else F
