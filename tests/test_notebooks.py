@@ -6,6 +6,7 @@ check what nbval cannot: that nothing escapes it.
 
 from __future__ import annotations
 
+import itertools
 import json
 import re
 from pathlib import Path
@@ -148,3 +149,22 @@ def test_no_trailing_semicolon_to_hide_output(nb_path):
     for cell in code_cells(load(nb_path)):
         last = "".join(cell["source"]).rstrip().splitlines()[-1]
         assert not last.rstrip().endswith(";"), f"cell ends with ';': {last!r}"
+
+
+@pytest.mark.parametrize("nb_path", NOTEBOOKS, ids=ids(NOTEBOOKS))
+def test_computed_solutions_stay_inside_their_dropdown(nb_path):
+    """A solution whose answer a code cell computes uses the gated form.
+
+    A plain ``{solution}`` directive closes inside its markdown cell, so the code cell after
+    it, and its output (the answer), would show below the folded box. The gated form,
+    ``{solution-start} label`` ... code ... ``{solution-end}``, keeps them inside.
+    """
+    cells = [c for c in load(nb_path)["cells"] if "".join(c["source"]).strip()]
+    for cell, after in itertools.pairwise(cells):
+        source = "".join(cell["source"])
+        if cell["cell_type"] == "markdown" and re.search(r"```\{solution\}", source):
+            last_directive = source.rstrip().endswith("```")
+            assert not (last_directive and after["cell_type"] == "code"), (
+                "a code cell follows a plain {solution}; use {solution-start}/{solution-end}:\n"
+                + source[-200:]
+            )
