@@ -40,7 +40,14 @@ $(STAMP): requirements.txt pyproject.toml
 	@IPYTHONDIR=$(abspath .ipython) $(PY) -c "from IPython.core.profiledir import ProfileDir as P; P.create_profile_dir_by_name('$(abspath .ipython)', 'default')"
 	@touch $@
 
-book: setup  ## build the whole site into _build/html
+# jupyter-cache re-executes a notebook only when its own code changes; when the library
+# changes, every stored execution may be stale, so the cache goes.
+LIB_SOURCES = $(shell find lib -name '*.py' -not -path '*/__pycache__/*')
+_build/.library-stamp: $(LIB_SOURCES)
+	rm -rf _build/.jupyter_cache
+	@mkdir -p _build && touch $@
+
+book: setup _build/.library-stamp  ## build the whole site into _build/html
 	$(BIN)/jupyter-book build .
 	@echo "The book is at file://$(abspath _build/html/index.html)"
 
@@ -57,7 +64,7 @@ unit: setup  ## the library's unit and property tests, and the notebooks' bookke
 nbval: setup  ## re-execute every notebook and compare with its stored outputs
 	$(BIN)/pytest $(NBVAL_FLAGS) chapters
 
-site-build: setup  ## build the site with every warning an error
+site-build: setup _build/.library-stamp  ## build the site with every warning an error
 	$(BIN)/jupyter-book build -W -n --keep-going .
 
 site: setup  ## open every built page in headless Chromium (needs site-build)
@@ -68,6 +75,7 @@ lab: setup  ## JupyterLab on the chapters
 
 execute: setup  ## re-execute every notebook in place (then commit the outputs)
 	@for nb in $(NOTEBOOKS); do echo "executing $$nb"; $(BIN)/jupyter execute --inplace "$$nb" || exit 1; done
+	@$(PY) tools/strip_volatile.py $(NOTEBOOKS)  # timings and widget state
 
 bench: setup  ## the performance benchmarks (speed targets live here, not in tests)
 	@shopt -s nullglob; for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) "$$b" || exit 1; done

@@ -317,7 +317,10 @@ def animation(
         r'<i class="fa ([^"]+)"></i>', lambda m: _BUTTON_GLYPHS.get(m.group(1), "?"), player
     )
     return HTML(
-        f'<figure class="advg-animation">{player}'
+        # The player sits on a card of the figures' own colours, so that it and its caption
+        # read the same in the theme's light and dark modes.
+        f'<figure class="advg-animation" style="background:{COLORS["background"]};'
+        f'color:{COLORS["text"]};padding:0.5em;border-radius:4px">{player}'
         f"<figcaption>{html.escape(caption)}</figcaption></figure>"
     )
 
