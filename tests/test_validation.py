@@ -3,7 +3,13 @@
 import numpy as np
 import pytest
 
-from advgraphics.validation import as_finite_array, as_points, check_count, check_positive
+from advgraphics.validation import (
+    as_finite_array,
+    as_number,
+    as_points,
+    check_count,
+    check_positive,
+)
 
 
 def test_as_finite_array_accepts_numbers():
@@ -63,3 +69,11 @@ def test_as_finite_array_names_none():
     # np.asarray(None, dtype=float) is NaN: the message must not claim a NaN was given
     with pytest.raises(ValueError, match="x must be an array of numbers, got None"):
         as_finite_array(None, "x")
+
+
+def test_as_number():
+    assert as_number(2, "x") == 2.0
+    assert np.isnan(as_number(np.nan, "x"))  # finiteness is the caller's decision
+    for bad in ("1", b"1", True, np.bool_(False), None, [1.0]):
+        with pytest.raises(ValueError, match="x must be a number"):
+            as_number(bad, "x")

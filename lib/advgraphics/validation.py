@@ -13,7 +13,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["NotAnIntegerError", "as_finite_array", "as_points", "check_count", "check_positive"]
+__all__ = [
+    "NotAnIntegerError",
+    "as_finite_array",
+    "as_number",
+    "as_points",
+    "check_count",
+    "check_positive",
+]
 
 
 class NotAnIntegerError(TypeError, ValueError):
@@ -94,6 +101,23 @@ def check_count(value: Any, name: str, *, minimum: int = 0) -> int:
     return int(value)
 
 
+def as_number(value: Any, name: str) -> float:
+    """``value`` as a float, refusing what ``float`` takes but is not a number here.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a string (``"1"``), bytes, a bool, or anything ``float`` cannot
+        convert. NaN and inf pass: the caller decides whether they are allowed.
+    """
+    if isinstance(value, str | bytes | bool | np.bool_):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+
+
 def check_positive(value: Any, name: str) -> float:
     """``value`` as a finite float ``> 0`` (radii, weights taken one at a time).
 
@@ -103,12 +127,7 @@ def check_positive(value: Any, name: str) -> float:
         If ``value`` is not a finite number greater than zero (a string such as
         ``"1"`` and ``True`` are not numbers here, even though ``float`` takes them).
     """
-    if isinstance(value, str | bytes | bool | np.bool_):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    x = as_number(value, name)
     if not np.isfinite(x) or x <= 0:
         raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
     return x

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from advgraphics.validation import as_finite_array
+from advgraphics.validation import as_finite_array, as_number
 
 __all__ = [
     "COORDINATE_LIMIT",
@@ -78,12 +78,7 @@ def check_coordinate(value: Any, name: str) -> float:
 
     A string (``"1"``) or a bool is not a number here, although ``float`` takes it.
     """
-    if isinstance(value, str | bytes | bool | np.bool_):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    x = as_number(value, name)
     if not np.isfinite(x):
         raise ValueError(f"{name} must be finite, got {value!r}")
     if abs(x) > COORDINATE_LIMIT:
