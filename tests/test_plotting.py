@@ -72,7 +72,7 @@ def test_animation_is_captioned_described_and_stable():
 
     first, second = make(), make()
     assert '<img alt="A line." id=' in first
-    assert "<figcaption>A line tilts.</figcaption>" in first
+    assert re.search(r"<figcaption[^>]*>A line tilts.</figcaption>", first)
     assert first.count("new Animation(") == 1
     # element ids do not change between runs (matplotlib's own are random)
     assert re.findall(r'id="([^"]+)"', first) == re.findall(r'id="([^"]+)"', second)

@@ -321,7 +321,7 @@ def animation(
         # read the same in the theme's light and dark modes.
         f'<figure class="advg-animation" style="background:{COLORS["background"]};'
         f'color:{COLORS["text"]};padding:0.5em;border-radius:4px">{player}'
-        f"<figcaption>{html.escape(caption)}</figcaption></figure>"
+        f'<figcaption style="color:{COLORS["text"]}">{html.escape(caption)}</figcaption></figure>'
     )
 
 
