@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from advgraphics.raytrace.rays import Hit, Part, as_point, as_rays, check_t_min
+from advgraphics.raytrace.rays import Hit, Part, as_point, as_rays, as_unit_vector, check_t_min
 
 __all__ = ["intersect_plane"]
 
@@ -44,11 +44,7 @@ def intersect_plane(
         As for ``intersect_cylinder``; also for a zero ``normal``.
     """
     Q = as_point(point, "point")
-    n = as_point(normal, "normal")
-    n_len = float(np.linalg.norm(n))
-    if n_len < 1e-100:
-        raise ValueError(f"normal must be non-zero, got {np.asarray(normal).tolist()}")
-    n = n / n_len
+    n = as_unit_vector(normal, "normal")
     tm = check_t_min(t_min)
     E, D, shape = as_rays(origins, directions)
     length = np.linalg.norm(D, axis=-1)

@@ -25,6 +25,7 @@ __all__ = [
     "Part",
     "as_point",
     "as_rays",
+    "as_unit_vector",
     "check_coordinate",
     "check_radius",
     "check_t_min",
@@ -110,6 +111,15 @@ def as_point(value: Any, name: str) -> np.ndarray:
     if arr.shape != (3,):
         raise ValueError(f"{name} must be one 3-vector, shape (3,), got shape {arr.shape}")
     return arr
+
+
+def as_unit_vector(value: Any, name: str) -> np.ndarray:
+    """One 3-vector (a normal, an axis) scaled to unit length; a zero vector is an error."""
+    v = as_point(value, name)
+    length = float(np.linalg.norm(v))
+    if length < 1e-100:
+        raise ValueError(f"{name} must be non-zero, got {np.asarray(value).tolist()}")
+    return v / length
 
 
 def _as_vectors(value: Any, name: str) -> np.ndarray:

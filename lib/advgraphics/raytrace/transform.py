@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from advgraphics.raytrace.cylinder import intersect_cylinder
-from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_point, as_rays
+from advgraphics.raytrace.rays import COORDINATE_LIMIT, Hit, Part, as_point, as_rays, as_unit_vector
 
 __all__ = ["Frame", "intersect_cylinder_between"]
 
@@ -38,11 +38,7 @@ class Frame:
         Basis, Revisited", JCGT 6(1), 2017 (Listing 3), continuous except at w = -z.
         """
         o = as_point(origin, "origin")
-        w = as_point(axis, "axis")
-        length = float(np.linalg.norm(w))
-        if length < 1e-100:
-            raise ValueError(f"axis must be non-zero, got {np.asarray(axis).tolist()}")
-        w = w / length
+        w = as_unit_vector(axis, "axis")
         sign = 1.0 if w[2] >= 0 else -1.0
         a = -1.0 / (sign + w[2])
         b = w[0] * w[1] * a
