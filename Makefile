@@ -39,7 +39,7 @@ LAB_START := pipeline.ipynb
 LAB_FLAGS ?=
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 
-.PHONY: help setup book test lint unit nbval site-build site live env lab execute bench clean distclean
+.PHONY: help setup book test lint unit nbval side-by-side site-build published site live env lab execute bench clean distclean
 
 help:  ## list the commands
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 14
@@ -75,8 +75,15 @@ book: setup _build/.library-stamp  ## build the whole site into _build/html
 # re-executed every notebook and compared each output with them, so a second execution in the
 # build would prove nothing more (make book and make site-build alone execute as _config.yml says).
 test: export ADVG_NB_EXECUTION := off
-test: setup lint unit nbval site-build site live env  ## everything CI checks
+test: setup lint unit nbval side-by-side site  ## everything CI checks
 	@echo "make test: all checks passed"
+
+# These four leave a core idle on their own (one Sphinx process each; a browser waiting on
+# JupyterLab; downloads), and none reads what another writes: make test runs them side by side,
+# each one's output shown whole when it ends (tools/side_by_side.sh).
+SIDE_BY_SIDE := site-build published live env
+side-by-side: setup
+	@MAKE="$(MAKE)" tools/side_by_side.sh $(SIDE_BY_SIDE)
 
 lint: setup  ## ruff: lint and format check (library, tests, notebooks)
 	$(BIN)/ruff check .
@@ -86,7 +93,7 @@ lint: setup  ## ruff: lint and format check (library, tests, notebooks)
 # costs every process of the run 1.7 s of start-up otherwise. --dist worksteal: a worker
 # that runs out takes tests queued for the other, so both finish together.
 unit: setup  ## the library's unit and property tests, and the notebooks' bookkeeping
-	$(BIN)/pytest -m "not site and not live and not env" -n 2 --dist worksteal -p no:nbval \
+	$(BIN)/pytest -m "not site and not live and not env and not publish" -n 2 --dist worksteal -p no:nbval \
 	  --ignore=tests/site --ignore=tests/live
 
 nbval: setup  ## re-execute every notebook and compare with its stored outputs
@@ -95,11 +102,17 @@ nbval: setup  ## re-execute every notebook and compare with its stored outputs
 site-build: setup _build/.library-stamp  ## build the site with every warning an error
 	$(BIN)/jupyter-book build -W -n --keep-going .
 
-site: setup  ## open every built page in headless Chromium, print the PDF and check it (needs site-build)
-	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs -n 2
+# The page checks print each chapter as they check it (tests/site/test_site.py); test_pdf.py
+# then joins those printouts into the book, so it runs after them.
+site: setup  ## open every built page in headless Chromium, print each chapter, join and check the PDF (needs site-build)
+	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs -n 2 --ignore=tests/site/test_pdf.py
+	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs tests/site/test_pdf.py
 
 live: setup  ## JupyterLab in headless Chromium: run a notebook, move its slider, fold a solution
 	$(BIN)/pytest -m live tests/live -rs
+
+published: setup  ## build the site with repository.url set: launch buttons, no warning
+	$(BIN)/pytest -m publish -rs tests/test_published_build.py
 
 env: setup  ## build the Binder environment and simulate the Colab first cell, each in a fresh venv
 	$(BIN)/pytest -m env -rs -n 2

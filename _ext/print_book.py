@@ -41,6 +41,8 @@ CHROMIUM_ARGS = [
 # that advgraphics.plotting's figures are made for (DISPLAY_WIDTH_IN): reader.css lets a
 # figure span it, so a figure prints no smaller than the page shows it on a screen.
 PAPER = {"format": "A4", "width_mm": 210}
+# The window chapters are printed from (the layout on paper follows the paper, not this).
+VIEWPORT = {"width": 1280, "height": 800}
 MARGIN_MM = {"top": 18, "bottom": 18, "left": 16, "right": 16}
 
 
@@ -82,13 +84,67 @@ def chromium() -> str:
     return found
 
 
-def print_book(site: Path, out: Path) -> list[str]:
-    """Print every chapter of the built ``site`` into ``out``; returns the chapter titles."""
+def wait_until_printable(page) -> None:
+    """Wait until ``page`` (just loaded) is typeset, its fonts loaded and every image decoded
+    (not "networkidle", which a busy machine can miss: the page makes no requests of its own
+    after "load")."""
+    if page.evaluate("() => document.querySelector('.math') !== null"):
+        page.wait_for_function(
+            "() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000
+        )
+        page.evaluate("() => MathJax.startup.promise")
+    page.evaluate("() => document.fonts.ready.then(() => true)")
+    page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=60_000)
+
+
+def print_chapter(page, pdf: Path) -> None:
+    """Print the chapter shown in ``page`` (typeset: ``wait_until_printable``) into ``pdf``
+    with the site's print styles, every folded cell and solution unfolded. The page is left
+    unfolded, in screen media again. The site checks print each chapter with this as they
+    check its page; ``print_book`` joins what they printed."""
+    page.evaluate(PREPARE)
+    page.emulate_media(media="print")
+    try:
+        pdf.parent.mkdir(parents=True, exist_ok=True)
+        page.pdf(
+            path=str(pdf),
+            format=PAPER["format"],
+            print_background=True,
+            margin={side: f"{mm}mm" for side, mm in MARGIN_MM.items()},
+            display_header_footer=True,
+            header_template="<span></span>",
+            footer_template=(
+                '<div style="font-size:8pt;width:100%;text-align:center;color:#555">'
+                '<span class="pageNumber"></span></div>'
+            ),
+        )
+    finally:
+        page.emulate_media(media="screen")
+
+
+def chapter_pdf(printed: Path, page: str) -> Path:
+    """Where the chapter whose page is ``page`` (its path in the site, or its URL) is printed
+    in the folder ``printed``: that path, ``.html`` made ``.pdf``."""
+    return printed / Path(urlsplit(page).path.lstrip("/")).with_suffix(".pdf")
+
+
+def _newest_file(folder: Path) -> float:
+    return max((p.stat().st_mtime for p in folder.rglob("*") if p.is_file()), default=0.0)
+
+
+def print_book(site: Path, out: Path, *, printed: Path | None = None) -> list[str]:
+    """Print every chapter of the built ``site`` into ``out``; returns the chapter titles.
+
+    ``printed``: a folder of chapters already printed by ``print_chapter`` (laid out as
+    ``chapter_pdf`` says); a chapter found there, newer than every file of the site, is joined
+    as it is rather than printed again. Without it every chapter is printed.
+    """
     from playwright.sync_api import sync_playwright
     from pypdf import PdfReader, PdfWriter
 
     if not (site / "index.html").exists():
         sys.exit(f"{site} holds no built site: run `make site-build` first")
+    built = _newest_file(site)
     server = http.server.ThreadingHTTPServer(
         ("127.0.0.1", 0), functools.partial(QuietHandler, directory=str(site))
     )
@@ -98,7 +154,7 @@ def print_book(site: Path, out: Path) -> list[str]:
     writer, titles = PdfWriter(), []
     with tempfile.TemporaryDirectory() as tmp, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=chromium(), args=CHROMIUM_ARGS)
-        page = browser.new_page(viewport={"width": 1000, "height": 1400})
+        page = browser.new_page(viewport=VIEWPORT)
         page.route(
             "**/*",
             lambda r: r.continue_() if urlsplit(r.request.url).netloc == origin else r.abort(),
@@ -108,36 +164,12 @@ def print_book(site: Path, out: Path) -> list[str]:
         chapters = page.evaluate(CHAPTER_LINKS)
         if not chapters:
             sys.exit("the site's navigation lists no chapters")
-        for number, chapter in enumerate(chapters):
-            page.goto(chapter["href"], wait_until="load")
-            if page.evaluate("() => document.querySelector('.math') !== null"):
-                page.wait_for_function(
-                    "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                    timeout=30_000,
-                )
-                page.evaluate("() => MathJax.startup.promise")
-            # every image decoded and the fonts loaded (not "networkidle", which a busy machine
-            # can miss: the page makes no requests of its own after "load")
-            page.evaluate("() => document.fonts.ready.then(() => true)")
-            page.wait_for_function(
-                "() => [...document.images].every(i => i.complete)", timeout=60_000
-            )
-            page.evaluate(PREPARE)
-            page.emulate_media(media="print")
-            pdf = Path(tmp) / f"{number:03d}.pdf"
-            page.pdf(
-                path=str(pdf),
-                format=PAPER["format"],
-                print_background=True,
-                margin={side: f"{mm}mm" for side, mm in MARGIN_MM.items()},
-                display_header_footer=True,
-                header_template="<span></span>",
-                footer_template=(
-                    '<div style="font-size:8pt;width:100%;text-align:center;color:#555">'
-                    '<span class="pageNumber"></span></div>'
-                ),
-            )
-            page.emulate_media(media="screen")
+        for chapter in chapters:
+            pdf = chapter_pdf(printed or Path(tmp), chapter["href"])
+            if printed is None or not pdf.exists() or pdf.stat().st_mtime <= built:
+                page.goto(chapter["href"], wait_until="load")
+                wait_until_printable(page)
+                print_chapter(page, pdf)
             start = len(writer.pages)
             writer.append(PdfReader(str(pdf)))
             writer.add_outline_item(title=chapter["title"], page_number=start)
@@ -156,8 +188,11 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("site", type=Path, help="the built site, e.g. _build/html")
     parser.add_argument("out", type=Path, help="the PDF to write")
+    parser.add_argument(
+        "--printed", type=Path, help="join the chapters printed here (if newer than the site)"
+    )
     args = parser.parse_args(argv)
-    titles = print_book(args.site, args.out)
+    titles = print_book(args.site, args.out, printed=args.printed)
     print(f"{args.out}: {len(titles)} chapters")
 
 

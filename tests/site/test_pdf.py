@@ -1,125 +1,59 @@
 """The printed book (``make pdf``): one PDF holding every chapter of the built site, in order,
-with its number and title, figures numbered with their captions, and no player controls or
-"show code" bars. The chapter list is read from the built site's navigation, so chapters
-added later are expected in the PDF too."""
+each starting on a page of its own under its numbered title, with a bookmark. The chapter list
+is read from the built site's navigation, so chapters added later are expected in the PDF too.
+
+What each chapter holds in print (its title, numbered figure captions, no player controls or
+"show code" bars) is checked by ``test_site.test_page`` as it prints the chapter
+(``print_checks``). Here the book is joined from those printouts as ``make pdf`` joins its own
+(``print_book.py --printed``): a chapter not printed since the site was built is printed here.
+``make site`` runs this after the page checks, so nothing is printed twice.
+"""
 
 from __future__ import annotations
 
 import os
-import re
 import subprocess
 import sys
-import unicodedata
-from html.parser import HTMLParser
 
 import pytest
+from print_checks import PDF, PRINTED, chapters, opens_with, pdf_text
 from sitepages import ROOT, SITE
 
 pytestmark = pytest.mark.site
 
-PDF = ROOT / "_build" / "pdf" / "advanced-graphics-worked.pdf"
-
-
-class _Nav(HTMLParser):
-    """The chapter titles of the primary sidebar (``nav.bd-docs-nav``), in order."""
-
-    def __init__(self):
-        super().__init__()
-        self.depth = 0
-        self.in_link = False
-        self.titles: list[str] = []
-
-    def handle_starttag(self, tag, attrs):
-        attrs = dict(attrs)
-        if tag == "nav" and "bd-docs-nav" in (attrs.get("class") or ""):
-            self.depth = 1
-        elif self.depth and tag == "nav":
-            self.depth += 1
-        if self.depth and tag == "a" and "reference" in (attrs.get("class") or ""):
-            self.in_link = True
-            self.titles.append("")
-
-    def handle_endtag(self, tag):
-        if self.depth and tag == "nav":
-            self.depth -= 1
-        if tag == "a":
-            self.in_link = False
-
-    def handle_data(self, data):
-        if self.in_link:
-            self.titles[-1] += data
-
-
-def chapter_titles() -> list[str]:
-    nav = _Nav()
-    nav.feed((SITE / "chapters" / "intro.html").read_text(encoding="utf-8"))
-    return [" ".join(t.split()) for t in nav.titles if t.strip()]
-
-
-def normal(text: str) -> str:
-    """Text as extracted from a PDF, for comparison: ligatures (ﬁ, ﬂ) undone by NFKC,
-    spaces and hyphenation folded."""
-    text = unicodedata.normalize("NFKC", text.replace("\u00ad", ""))
-    return re.sub(r"\s+", " ", text).strip()
-
-
-def _stale(pdf) -> bool:
-    """Whether ``pdf`` is missing or older than a page of the built site."""
-    if not pdf.exists():
-        return True
-    printed = pdf.stat().st_mtime
-    return any(p.stat().st_mtime > printed for p in SITE.rglob("*.html"))
-
 
 @pytest.fixture(scope="module")
-def book():
+def outline():
+    """The book's bookmarks, (title, first page), and the text of each bookmarked page."""
     if not (SITE / "index.html").exists():
         if os.environ.get("ADVG_SITE_REQUIRED"):
             pytest.fail("the site is not built: run `make site-build`")
         pytest.skip("the site is not built: run `make site-build`")
-    if _stale(PDF):
-        # printed here, as `make pdf` does, while the other worker checks pages (a subprocess:
-        # this worker's Playwright session cannot start a second one)
-        done = subprocess.run(
-            [sys.executable, str(ROOT / "_ext" / "print_book.py"), str(SITE), str(PDF)],
-            capture_output=True,
-            text=True,
-            timeout=600,
-        )
-        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-3000:]
+    # a subprocess: a test process with Playwright's session open cannot start a second one
+    done = subprocess.run(
+        [sys.executable, ROOT / "_ext" / "print_book.py", SITE, PDF, "--printed", PRINTED],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-3000:]
     from pypdf import PdfReader
 
     reader = PdfReader(str(PDF))
-    pages = [normal(p.extract_text() or "") for p in reader.pages]
-    outline = [
+    marks = [
         (item.title, reader.get_destination_page_number(item))
         for item in reader.outline
         if not isinstance(item, list)
     ]
-    return pages, outline
+    return marks, pdf_text(PDF, [page for _, page in marks])
 
 
-def test_the_printed_book(book):
-    """One test (one worker prints while the other checks pages: pytest-xdist's loadgroup does
-    not group tests under pytest 9): every chapter in order under its numbered title, figures
-    numbered with their captions, no controls printed."""
-    pages, outline = book
-    chapters_in_order(pages, outline)
-    text = " ".join(pages)
-    assert re.search(r"Fig\. \d+\.\d+", text), "no numbered figure caption in the PDF"
-    for control in ("Show code cell source", "Hide code cell source", "Once Loop Reflect"):
-        assert control not in text, f"{control!r} is printed"
-
-
-def chapters_in_order(pages, outline):
-    titles = chapter_titles()
+def test_the_printed_book_has_every_chapter_in_order(outline):
+    marks, first_pages = outline
+    titles = list(chapters().values())
     assert len(titles) >= 2, f"the site's navigation lists {titles}"
-    assert [t for t, _ in outline] == titles, "the bookmarks are not the book's chapters"
-    starts = [page for _, page in outline]
+    assert [t for t, _ in marks] == titles, "the bookmarks are not the book's chapters"
+    starts = [page for _, page in marks]
     assert starts == sorted(set(starts)), f"chapters do not start on pages of their own: {starts}"
-    for title, page in outline:
-        # the chapter's first page opens with its title, number included ("4. NURBS ...");
-        # (text extraction may put a float, e.g. the bibliography's labels, first)
-        assert normal(title)[:50] in pages[page][:300], (
-            f"chapter {title!r} starts with {pages[page][:80]!r}"
-        )
+    for (title, page), text in zip(marks, first_pages, strict=True):
+        assert opens_with(text, title), f"chapter {title!r} (page {page}) starts with {text[:80]!r}"

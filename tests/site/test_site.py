@@ -1,9 +1,24 @@
-"""Every page of the built site, opened in headless Chromium as a reader would.
+"""Every page of the built site, opened once in headless Chromium and checked as each of its
+readers meets it: on a desktop, on a phone in dark, in print.
 
-Per page: math is typeset by the self-hosted MathJax (no raw TeX delimiters left), no request
-leaves the machine, the console shows no errors (apart from the documented harmless ones
-below), and every image has alt text. Over the whole site: every internal link resolves,
-anchors included.
+``test_page`` opens a page at 1280 px in light and, in that one visit:
+
+- checks the site's own rules: math is typeset by the self-hosted MathJax (no raw TeX
+  delimiters left, every formula inside a ``.math`` element, where the site's CSS hides it
+  until it is typeset: ``test_reader.test_math_is_hidden_until_typeset_and_shown_without_js``
+  checks that rule once), no request leaves the machine, the console shows no errors (apart
+  from the documented harmless ones below), every image has alt text and loads;
+- runs the reader checks at 1280 px (``reader_checks.desktop_problems``: axe, tab stops,
+  solution toggles, weight);
+- switches to the dark colour scheme and resizes to 390 px, as a phone shows the page, and
+  runs the reader checks there (``reader_checks.phone_problems``);
+- opens the solutions and folded cells and measures every figure at 390 px in dark and
+  light, at 1280 and 1600 px and printed (``figure_checks.figure_problems``);
+- prints the page if it is a chapter of the book, as ``make pdf`` does
+  (``print_book.print_chapter``), and checks the printout (``print_checks.chapter_problems``).
+
+Every problem on the page is reported, not only the first. Over the whole site: every internal
+link resolves, anchors included.
 """
 
 from __future__ import annotations
@@ -13,19 +28,28 @@ from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import unquote, urljoin, urlsplit
 
+import figure_checks
 import pytest
+import reader_checks
+from pageload import DESKTOP, PHONE, colour_scheme, open_page, resize, settle, wait_until_ready
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
-from sitepages import SITE, site_pages
+from print_checks import PRINTED, chapter_problems, chapters
+from sitepages import SITE, print_book, site_pages
 
 pytestmark = pytest.mark.site
 
 PAGES = site_pages()
+CHAPTERS = chapters()
 REDIRECT = re.compile(r'<meta http-equiv="Refresh" content="\d+; url=([^"]+)"', re.I)
 
 # Console messages that are harmless and expected, each with the reason.
 HARMLESS_CONSOLE = [
     # Chromium asks every site for /favicon.ico; the book has none, the server answers 404.
     re.compile(r"Failed to load resource: the server responded with a status of 404 .*favicon"),
+    # axe-core fetches each @import-ed stylesheet to read its rules, and resolves the theme's
+    # `@import "../basic.css"` (in _static/styles/theme.css) against the page rather than the
+    # stylesheet. Chromium loads the real one, _static/basic.css; a 404 for that still counts.
+    re.compile(r"status of 404 \(File not found\) \(http://[^/]+/(chapters/)?basic\.css\)$"),
 ]
 
 # Text nodes outside code, scripts and typeset math that still hold TeX delimiters.
@@ -52,82 +76,98 @@ def page_id(path: Path) -> str:
 def test_site_is_built_and_served(site_url, browser):
     assert PAGES, "the built site has no pages"
     assert (SITE / "_static" / "mathjax" / "tex-chtml.js").exists(), "MathJax is not self-hosted"
+    assert len(CHAPTERS) >= 2, f"the site's navigation lists {CHAPTERS}"
+    assert set(CHAPTERS) <= {page_id(p) for p in PAGES}, "a chapter has no page"
+
+
+def site_problems(page) -> list[str]:
+    """The page as loaded and typeset: its math typeset, inside ``.math``, no raw TeX; its
+    images with alt text, loaded."""
+    problems = []
+    if page.evaluate("() => document.querySelector('.math') !== null"):
+        if page.evaluate("() => document.querySelectorAll('mjx-container').length") == 0:
+            problems.append("the page has math but none of it was typeset")
+        errors = page.evaluate("() => document.querySelectorAll('mjx-merror').length")
+        if errors:
+            problems.append(f"MathJax could not typeset {errors} formula(s)")
+    outside_math = page.evaluate(
+        "() => [...document.querySelectorAll('mjx-container')].filter(m => !m.closest('.math'))"
+        ".length"
+    )
+    if outside_math:
+        problems.append(f"{outside_math} formula(s) typeset outside a .math element")
+    raw = page.evaluate(RAW_TEX_JS)
+    if raw:
+        problems.append(f"raw TeX left on the page: {raw[:3]}")
+    no_alt = page.evaluate(
+        "() => [...document.images].filter(i => !(i.getAttribute('alt') || '').trim())"
+        ".map(i => i.outerHTML.slice(0, 100))"
+    )
+    if no_alt:
+        problems.append(f"images without alt text: {no_alt[:3]}")
+    broken = page.evaluate(
+        "() => [...document.images].filter(i => i.complete && i.naturalWidth === 0)"
+        ".map(i => (i.getAttribute('src') || '').slice(0, 80))"
+    )
+    if broken:
+        problems.append(f"images that did not load: {broken[:3]}")
+    return problems
+
+
+def visit_problems(visit) -> list[str]:
+    """What the browser recorded while the page was open: requests that left the machine,
+    console errors, failed requests."""
+    problems = []
+    if visit.outside:
+        problems.append(f"requests left the machine: {visit.outside[:5]}")
+    real_errors = [m for m in visit.console if not any(h.search(m) for h in HARMLESS_CONSOLE)]
+    if real_errors:
+        problems.append(f"console errors: {real_errors[:5]}")
+    local = [u for u in visit.failed if u not in visit.outside and "favicon" not in u]
+    if local:
+        problems.append(f"requests that failed: {local[:5]}")
+    return problems
 
 
 @pytest.mark.parametrize("path", PAGES, ids=[page_id(p) for p in PAGES])
 def test_page(path, site_url, browser):
-    redirect = REDIRECT.search(path.read_text(encoding="utf-8"))
+    html = path.read_text(encoding="utf-8")
+    redirect = REDIRECT.search(html)
     if redirect:
         # index.html only forwards the reader to the first chapter, which has its own test
         target = (path.parent / redirect.group(1)).resolve()
         assert target in PAGES, f"{page_id(path)} forwards to {redirect.group(1)}, not a page"
         return
-    url = f"{site_url}/{page_id(path)}"
-    origin = urlsplit(site_url).netloc
-    outside, console, failed = [], [], []
-
-    context = browser.new_context()
-    page = context.new_page()
-
-    def route(route):
-        if urlsplit(route.request.url).netloc not in (origin, ""):
-            outside.append(route.request.url)
-            route.abort()
-        else:
-            route.continue_()
-
-    page.route("**/*", route)
-    page.on("console", lambda m: m.type == "error" and console.append(m.text))
-    page.on("pageerror", lambda e: console.append(f"uncaught: {e}"))
-    page.on("requestfailed", lambda r: failed.append(r.url))
-    problems = []  # every problem on the page is reported, not only the first
+    visit = open_page(browser, f"{site_url}/{page_id(path)}", DESKTOP)
+    page, problems = visit.page, []
     try:
-        response = page.goto(url, wait_until="load")
-        assert response is not None and response.ok, (
-            f"{url} answered {response and response.status}"
-        )
-        has_math = page.evaluate("() => document.querySelector('.math') !== null")
-        if has_math:
-            try:
-                page.wait_for_function(
-                    "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                    timeout=10_000,
-                )
-                page.evaluate("() => MathJax.startup.promise")
-            except PlaywrightTimeout:
-                problems.append("the page has math but MathJax did not start within 10 s")
-            typeset = page.evaluate("() => document.querySelectorAll('mjx-container').length")
-            if typeset == 0:
-                problems.append("the page has math but none of it was typeset")
-            errors = page.evaluate("() => document.querySelectorAll('mjx-merror').length")
-            if errors:
-                problems.append(f"MathJax could not typeset {errors} formula(s)")
-        raw = page.evaluate(RAW_TEX_JS)
-        if raw:
-            problems.append(f"raw TeX left on the page: {raw[:3]}")
-        no_alt = page.evaluate(
-            "() => [...document.images].filter(i => !(i.getAttribute('alt') || '').trim())"
-            ".map(i => i.outerHTML.slice(0, 100))"
-        )
-        if no_alt:
-            problems.append(f"images without alt text: {no_alt[:3]}")
-        broken = page.evaluate(
-            "() => [...document.images].filter(i => i.complete && i.naturalWidth === 0)"
-            ".map(i => (i.getAttribute('src') || '').slice(0, 80))"
-        )
-        if broken:
-            problems.append(f"images that did not load: {broken[:3]}")
+        try:
+            wait_until_ready(page)
+        except PlaywrightTimeout:
+            pytest.fail(f"{page_id(path)}: not typeset and ready within 60 s")
+        problems += site_problems(page)
+        problems += reader_checks.desktop_problems(page, path)
+        colour_scheme(page, "dark")
+        resize(page, PHONE)
+        problems += reader_checks.phone_problems(page)
+        page.evaluate(print_book.PREPARE)  # solutions and folded cells open
+        if "<img" in html:
+            problems += figure_checks.figure_problems(page)
+        title = CHAPTERS.get(page_id(path))
+        if title is not None:
+            # printed as make pdf prints it: from the desktop window, light, screen media (the
+            # figure boxes laid out there: the resize handlers' tab stops do not print)
+            page.emulate_media(media="screen")
+            colour_scheme(page, "light")
+            page.set_viewport_size(print_book.VIEWPORT)
+            settle(page)
+            pdf = print_book.chapter_pdf(PRINTED, page_id(path))
+            print_book.print_chapter(page, pdf)
+            has_figures = 'caption-number">Fig.' in html
+            problems += chapter_problems(page, pdf, title, has_figures=has_figures)
     finally:
-        context.close()
-
-    if outside:
-        problems.append(f"requests left the machine: {outside[:5]}")
-    real_errors = [m for m in console if not any(h.search(m) for h in HARMLESS_CONSOLE)]
-    if real_errors:
-        problems.append(f"console errors: {real_errors[:5]}")
-    local_failures = [u for u in failed if u not in outside and "favicon" not in u]
-    if local_failures:
-        problems.append(f"requests that failed: {local_failures[:5]}")
+        visit.close()
+    problems += visit_problems(visit)
     assert not problems, f"{page_id(path)}:\n- " + "\n- ".join(problems)
 
 

@@ -1,5 +1,6 @@
-"""The one-line publishing switch: with repository.url set, launch buttons appear and the build
-still passes with warnings as errors (the default, empty URL is built by `make site-build`)."""
+"""The one-line publishing switch (``make published``): with repository.url set, launch buttons
+appear and the build still passes with warnings as errors (the default, empty URL is built by
+`make site-build`)."""
 
 from __future__ import annotations
 
@@ -11,8 +12,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-pytestmark = pytest.mark.site
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.publish
 
 
 def test_build_with_repository_url_has_launch_buttons(tmp_path):

@@ -1,0 +1,127 @@
+"""A page of the built site opened in headless Chromium as a reader opens it, with what the
+browser saw on the way: ``open_page`` and ``wait_until_ready``.
+
+Nothing leaves the machine: a request to another host is refused and recorded. Console
+errors, uncaught exceptions and failed requests are recorded too, for as long as the page is
+open; ``received`` lists what the page has loaded and its size.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from urllib.parse import urlsplit
+
+PHONE = {"width": 390, "height": 844}
+DESKTOP = {"width": 1280, "height": 800}
+
+# What "the page is ready" means here, awaited directly: typeset, its fonts loaded, every image
+# decoded, the reader script's work done (solution toggles named). Not "networkidle", which a
+# busy machine missed by 90 s once in CI.
+READY = """() => document.readyState === 'complete'
+  && [...document.images].every(i => i.complete)
+  && !document.documentElement.classList.contains('mathjax-pending')
+  && [...document.querySelectorAll('.solution .toggle-button')]
+       .every(b => b.hasAttribute('aria-label'))"""
+
+# Two animation frames: layout, and the ResizeObservers of reader.js, have caught up.
+SETTLED = "() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))"
+# After a resize the theme (300 ms) and reader.js (200 ms) debounce their tab-stop updates; a
+# timer set after the resize event, for longer, runs after theirs.
+DEBOUNCED_MS = 350
+
+
+@dataclass
+class Visit:
+    """An open page and what the browser recorded while it was open."""
+
+    context: object
+    page: object
+    outside: list[str] = field(default_factory=list)  # requests to other hosts (refused)
+    console: list[str] = field(default_factory=list)  # console errors, uncaught exceptions
+    failed: list[str] = field(default_factory=list)  # requests that failed
+
+    def close(self):
+        self.context.close()
+
+
+def open_page(browser, url, viewport, *, dark=False, javascript=True, block=None) -> Visit:
+    """A fresh context and page at ``url`` (loaded: the "load" event has fired), at
+    ``viewport``, in the dark or light colour scheme; ``block``: a URL pattern whose requests
+    are refused (e.g. MathJax's, to see the page before it has run)."""
+    context = browser.new_context(
+        viewport=viewport,
+        color_scheme="dark" if dark else "light",
+        java_script_enabled=javascript,
+    )
+    page = context.new_page()
+    visit = Visit(context, page)
+    origin = urlsplit(url).netloc
+
+    def route(route):
+        if urlsplit(route.request.url).netloc not in (origin, ""):
+            visit.outside.append(route.request.url)
+            route.abort()
+        else:
+            route.continue_()
+
+    page.add_init_script(f"performance.setResourceTimingBufferSize({RESOURCE_ENTRIES})")
+
+    def console(message):
+        if message.type == "error":  # with the resource's address, for a failed load
+            visit.console.append(f"{message.text} ({message.location.get('url', '')})")
+
+    page.on("console", console)
+    page.on("pageerror", lambda e: visit.console.append(f"uncaught: {e}"))
+    page.on("requestfailed", lambda r: visit.failed.append(r.url))
+    page.route("**/*", route)
+    if block:
+        page.route(block, lambda route: route.abort())
+    page.goto(url, wait_until="load")
+    return visit
+
+
+RESOURCE_ENTRIES = 100_000  # the browser's default, 250, would drop a large page's entries
+RECEIVED = """() => [...performance.getEntriesByType('navigation'),
+                    ...performance.getEntriesByType('resource')]
+  .map(e => [e.name, e.decodedBodySize])"""
+
+
+def received(page) -> list[tuple[str, int]]:
+    """Every document, script, stylesheet, font and image the page has loaded so far, with its
+    size in bytes as received, uncompressed (the browser's resource timing: asking Playwright
+    for each response's body would cost more than the page's load)."""
+    return [tuple(e) for e in page.evaluate(RECEIVED)]
+
+
+def wait_until_ready(page, timeout_ms=60_000):
+    """Wait until MathJax has typeset the page (if it has math), its fonts are loaded and
+    ``READY`` holds."""
+    if page.evaluate("() => document.querySelector('.math') !== null"):
+        page.wait_for_function(
+            "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+            timeout=timeout_ms,
+        )
+        page.evaluate("() => MathJax.startup.promise")
+    page.evaluate("() => document.fonts.ready.then(() => true)")
+    page.wait_for_function(READY, timeout=timeout_ms)
+
+
+def settle(page):
+    page.evaluate(SETTLED)
+
+
+def colour_scheme(page, mode: str):
+    """Switch the open page's colour scheme to ``mode`` ("light" or "dark") as a reader's
+    system setting does, and wait until the theme has followed."""
+    page.emulate_media(color_scheme=mode)
+    page.wait_for_function(f"() => document.documentElement.dataset.theme === '{mode}'")
+    settle(page)
+
+
+def resize(page, viewport):
+    """Resize the open page to ``viewport`` and wait until every resize handler has run, as it
+    has for a reader a moment after turning a phone (scroll boxes made tab stops or not)."""
+    page.set_viewport_size(viewport)
+    settle(page)  # the resize event has been dispatched
+    page.evaluate(f"() => new Promise(r => setTimeout(r, {DEBOUNCED_MS}))")
+    settle(page)

@@ -1,0 +1,105 @@
+"""The printed book (``make pdf``, ``_ext/print_book.py``): what a printed chapter must hold.
+``test_site.test_page`` prints each chapter of the navigation with ``print_book.print_chapter``
+as it checks the chapter's page, into ``PRINTED``, and checks the printout here
+(``chapter_problems``); ``test_pdf`` joins those printouts into the book as ``make pdf`` does.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from html.parser import HTMLParser
+
+from sitepages import ROOT, SITE
+
+PDF = ROOT / "_build" / "pdf" / "advanced-graphics-worked.pdf"
+PRINTED = ROOT / "_build" / "pdf" / "chapters"  # one PDF per chapter, as the site checks print them
+
+# Controls of the screen that must not be printed: the folded-cell bars, the animation player.
+CONTROLS = ("Show code cell source", "Hide code cell source", "Once Loop Reflect")
+
+
+class _Nav(HTMLParser):
+    """The chapter links of the primary sidebar (``nav.bd-docs-nav``), in order."""
+
+    def __init__(self):
+        super().__init__()
+        self.depth = 0
+        self.in_link = False
+        self.links: list[list[str]] = []  # [href, title]
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "nav" and "bd-docs-nav" in (attrs.get("class") or ""):
+            self.depth = 1
+        elif self.depth and tag == "nav":
+            self.depth += 1
+        if self.depth and tag == "a" and "reference" in (attrs.get("class") or ""):
+            self.in_link = True
+            self.links.append([attrs.get("href") or "", ""])
+
+    def handle_endtag(self, tag):
+        if self.depth and tag == "nav":
+            self.depth -= 1
+        if tag == "a":
+            self.in_link = False
+
+    def handle_data(self, data):
+        if self.in_link:
+            self.links[-1][1] += data
+
+
+def chapters() -> dict[str, str]:
+    """The book's chapters, in the order of its navigation: {page's path in the site: title}."""
+    first = SITE / "chapters" / "intro.html"  # (its own link is "#")
+    nav = _Nav()
+    nav.feed(first.read_text(encoding="utf-8"))
+    found = {}
+    for href, title in nav.links:
+        if title.strip():
+            target = href.split("#")[0]
+            page = (first.parent / target).resolve() if target else first
+            found[str(page.relative_to(SITE))] = " ".join(title.split())
+    return found
+
+
+def normal(text: str) -> str:
+    """Text as extracted from a PDF, for comparison: ligatures (ﬁ, ﬂ) undone by NFKC,
+    spaces and hyphenation folded."""
+    text = unicodedata.normalize("NFKC", text.replace("\u00ad", ""))
+    return re.sub(r"\s+", " ", text).strip()
+
+
+def pdf_text(pdf, pages=None) -> list[str]:
+    """The ``normal`` text of each page of ``pdf`` (or of the page numbers in ``pages``)."""
+    from pypdf import PdfReader
+
+    reader = PdfReader(str(pdf))
+    numbers = range(len(reader.pages)) if pages is None else pages
+    return [normal(reader.pages[n].extract_text() or "") for n in numbers]
+
+
+def opens_with(page_text: str, title: str) -> bool:
+    """Whether a chapter's first printed page opens with its title, number included ("4.
+    NURBS ..."); text extraction may put a float, e.g. the bibliography's labels, first."""
+    return normal(title)[:50] in page_text[:300]
+
+
+def chapter_problems(page, pdf, title: str, *, has_figures: bool) -> list[str]:
+    """A chapter printed from ``page`` into ``pdf`` opens with its numbered title (the PDF's
+    first page), numbers its figures with their captions and prints no screen controls (the
+    text the page shows in print media, which is what Chromium prints: reading all of every
+    chapter's PDF back would cost more than the rest of its checks together)."""
+    problems = []
+    first = pdf_text(pdf, [0])[0]
+    if not opens_with(first, title):
+        problems.append(f"printed, it starts with {first[:80]!r}, not {title!r}")
+    page.emulate_media(media="print")
+    try:
+        text = normal(page.evaluate("() => document.body.innerText"))
+    finally:
+        page.emulate_media(media="screen")
+    if has_figures and not re.search(r"Fig\. \d+\.\d+", text):
+        problems.append("printed, it has no numbered figure caption")
+    problems += [f"printed, it shows {c!r}" for c in CONTROLS if c in text]
+    return problems
