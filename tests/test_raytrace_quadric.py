@@ -197,3 +197,35 @@ def test_bad_matrices(matrix, message):
 def test_shapes_validate_when_made(make, error, message):
     with pytest.raises(error, match=message):
         make()
+
+
+def test_lines_in_quadric_decides_exactly_on_the_given_floats():
+    """Rulings of x² + y² − z² = 1 and generators of x² + y² = 1 lie in the surface; a ray
+    at another slope does not, nor one whose origin is off the surface by less than floats
+    can see (1e-300 away: F(E) = 1e-600; at the floats 0.6, 0.8: F(E) ≈ 1e-17 exactly)."""
+    from fractions import Fraction
+
+    from advgraphics.raytrace.quadric import lines_in_quadric
+
+    hyperboloid = np.diag([1.0, 1.0, -1.0, -1.0])
+    E = np.array([[1.0, 0, 0], [1.0, 0, 0], [1.0, 0, 0], [0.5, 0, 0]])
+    D = np.array([[0, 1.0, 1.0], [0, -2.0, 2.0], [0, 1.0, 0.5], [0, 1.0, 1.0]])
+    assert lines_in_quadric(E, D, hyperboloid).tolist() == [True, True, False, False]
+    cylinder = np.diag([1.0, 1.0, 0.0, -1.0])
+    E = np.array([[1.0, 0, 5], [1.0, 1e-300, 0], [0.6, 0.8, 0], [0.6, 0.8, 0]])
+    D = np.array([[0, 0, -3.0], [0, 0, 1.0], [0, 0, 1.0], [1e-300, 0, 1.0]])
+    assert lines_in_quadric(E, D, cylinder).tolist() == [True, False, False, False]
+    assert 0.6**2 + 0.8**2 == 1 and Fraction(0.6) ** 2 + Fraction(0.8) ** 2 != 1
+
+
+def test_lines_in_quadric_from_one_origin_as_a_camera_casts_them():
+    """Many rays from one origin on the hyperboloid: exactly its two rulings there lie in it."""
+    from advgraphics.raytrace.quadric import lines_in_quadric
+
+    hyperboloid = np.diag([1.0, 1.0, -1.0, -1.0])
+    rng = np.random.default_rng(5)
+    D = np.vstack([rng.normal(size=(500, 3)), [[0, 1.0, 1.0], [0, 1.0, -1.0], [0, 3.0, 3.0]]])
+    D[:200, 1:] = [1.0, 1.0 + 1e-12]  # near a ruling, within the float filter, not on it
+    E = np.tile([1.0, 0, 0], (len(D), 1))
+    found = lines_in_quadric(E, D, hyperboloid)
+    assert np.flatnonzero(found).tolist() == [500, 501, 502]

@@ -156,7 +156,8 @@ def lines_in_quadric(
     with |a| within 1e-11 of zero on the unit direction (rounding of a is below
     3.4e-15 there, as |Q_ij| <= 1 and |d| = 1), which random rays essentially never
     pass; those few are decided in exact rational arithmetic on the given floats
-    (a Python loop over them only).
+    (a Python loop over them only, with c = F(E) first and once per distinct origin:
+    a line whose origin is off the surface cannot lie in it).
 
     ``a``, shape (n,), may be passed when the caller has it (dᵀ A d on the unit
     directions).
@@ -176,15 +177,21 @@ def lines_in_quadric(
     if len(candidates) == 0:
         return found
     q = [[Fraction(float(v)) for v in row] for row in Q]
-    for k in candidates:
-        e = [Fraction(float(v)) for v in E[k]] + [Fraction(1)]
-        dd = [Fraction(float(v)) for v in D[k]] + [Fraction(0)]
-        qe = [sum(q[i][j] * e[j] for j in range(4)) for i in range(4)]
-        qd = [sum(q[i][j] * dd[j] for j in range(4)) for i in range(4)]
-        a_k = sum(dd[i] * qd[i] for i in range(4))
-        b_k = sum(dd[i] * qe[i] for i in range(4))
-        c_k = sum(e[i] * qe[i] for i in range(4))
-        found[k] = a_k == 0 and b_k == 0 and c_k == 0
+    terms = [(i, j, q[i][j]) for i in range(4) for j in range(4) if q[i][j]]
+
+    def form(x, y):  # xᵀ Q y, exactly (the zero terms skipped)
+        return sum(w * x[i] * y[j] for i, j, w in terms if x[i] and y[j])
+
+    def exact(v, w):
+        return [Fraction(float(c)) for c in v] + [Fraction(w)]
+
+    # c = F(E) first, once per distinct origin (a camera's rays share one): a line whose
+    # origin is off the surface cannot lie in it
+    origins, which = np.unique(E[candidates], axis=0, return_inverse=True)
+    on_surface = np.array([form(exact(o, 1), exact(o, 1)) == 0 for o in origins])
+    for k in candidates[on_surface[which.reshape(-1)]]:
+        e, dd = exact(E[k], 1), exact(D[k], 0)
+        found[k] = form(dd, dd) == 0 and form(dd, e) == 0
     return found
 
 
