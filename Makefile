@@ -115,7 +115,7 @@ published: setup  ## build the site with repository.url set: launch buttons, no 
 	$(BIN)/pytest -m publish -rs tests/test_published_build.py
 
 env: setup  ## build the Binder environment and simulate the Colab first cell, each in a fresh venv
-	$(BIN)/pytest -m env -rs -n 2
+	$(BIN)/pytest -m env -rs -n 2 --ignore=tests/site --ignore=tests/live
 
 lab: setup  ## JupyterLab on the chapters, opened at the first page (MyST rendered; works as root)
 	@echo "JupyterLab on $(LAB_ROOT)/: open the address it prints below (.../lab/tree/$(LAB_START)?token=...); Ctrl-C stops it."

@@ -50,8 +50,11 @@ class _Nav(HTMLParser):
 
 
 def chapters() -> dict[str, str]:
-    """The book's chapters, in the order of its navigation: {page's path in the site: title}."""
+    """The book's chapters, in the order of its navigation: {page's path in the site: title}
+    (none while the site is not built)."""
     first = SITE / "chapters" / "intro.html"  # (its own link is "#")
+    if not first.exists():
+        return {}
     nav = _Nav()
     nav.feed(first.read_text(encoding="utf-8"))
     found = {}

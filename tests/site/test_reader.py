@@ -158,7 +158,7 @@ def test_every_control_shows_focus(site_url, browser):
         context.close()
 
 
-def test_some_page_has_solutions():
+def test_some_page_has_solutions(site_url):
     """The solution-toggle check of every page (reader_checks) has something to check."""
     assert any('class="solution' in p.read_text(encoding="utf-8") for p in PAGES)
 
