@@ -129,7 +129,11 @@ def visit_problems(visit) -> list[str]:
     return problems
 
 
-@pytest.mark.parametrize("path", PAGES, ids=[page_id(p) for p in PAGES])
+# the largest pages first (their checks take longest): the two workers then finish together
+LARGEST_FIRST = sorted(PAGES, key=lambda p: -p.stat().st_size)
+
+
+@pytest.mark.parametrize("path", LARGEST_FIRST, ids=[page_id(p) for p in LARGEST_FIRST])
 def test_page(path, site_url, browser):
     html = path.read_text(encoding="utf-8")
     redirect = REDIRECT.search(html)
