@@ -53,7 +53,9 @@ $(STAMP): requirements.txt pyproject.toml
 	  echo "  but the pins in requirements.txt are for CPython $(SUPPORTED_PYTHON). Run: make distclean setup PYTHON=python$(SUPPORTED_PYTHON)"; exit 1; }
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV) || { echo "make setup: '$(PYTHON) -m venv' failed (on Debian: apt-get install python3-venv)"; exit 1; }
 	$(PY) -m pip install --quiet --quiet "$(UV)"
-	$(BIN)/uv pip install --quiet --python $(PY) -r requirements.txt
+	@# --compile-bytecode: compiled once here, in parallel, rather than by every test process
+	@# that first imports sympy, matplotlib, ... (side by side, each compiling the same files)
+	$(BIN)/uv pip install --quiet --python $(PY) --compile-bytecode -r requirements.txt
 	$(BIN)/uv pip install --quiet --python $(PY) --no-deps --editable .
 	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
 	@# the executing kernels' IPython profile, made once here rather than by kernels racing
