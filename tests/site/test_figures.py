@@ -15,6 +15,16 @@ pytestmark = pytest.mark.site
 PAGES = [p for p in site_pages() if "advg-figure-scroll" in p.read_text(encoding="utf-8")]
 
 
+START_BEFORE_THE_FIRST_WIDE_FIGURE = """() => {
+  const box = document.querySelector('.advg-figure-scroll[data-reader-wide]');
+  const links = [...document.querySelectorAll('.bd-article a[href]')].filter(a =>
+    a.compareDocumentPosition(box) & Node.DOCUMENT_POSITION_FOLLOWING && a.offsetParent);
+  if (!links.length) return false;
+  links[links.length - 1].focus();
+  return document.activeElement === links[links.length - 1];
+}"""
+
+
 def test_a_scrolling_figure_is_reached_by_tab_scrolled_by_keys_and_says_so(site_url, browser):
     assert PAGES, "no page has a figure in a scroll box"
     context = browser.new_context(viewport=PHONE)
@@ -25,7 +35,10 @@ def test_a_scrolling_figure_is_reached_by_tab_scrolled_by_keys_and_says_so(site_
         assert page.evaluate("() => document.querySelector('[data-reader-wide]') !== null"), (
             "no figure scrolls at 390 px"
         )
-        for _ in range(400):
+        # start from the last link before the first scrolling figure: Tab goes on from there
+        # in document order (rather than pressing it through the whole page above)
+        assert page.evaluate(START_BEFORE_THE_FIRST_WIDE_FIGURE), "no link before the figure"
+        for _ in range(20):
             page.keyboard.press("Tab")
             if page.evaluate("() => document.activeElement.matches('.advg-figure-scroll')"):
                 break
