@@ -84,17 +84,18 @@ def chromium() -> str:
     return found
 
 
-def wait_until_printable(page) -> None:
+def wait_until_printable(page, timeout_ms: float = 60_000) -> None:
     """Wait until ``page`` (just loaded) is typeset, its fonts loaded and every image decoded
     (not "networkidle", which a busy machine can miss: the page makes no requests of its own
-    after "load")."""
+    after "load"). The site checks wait for this too (tests/site/pageload.py)."""
     if page.evaluate("() => document.querySelector('.math') !== null"):
         page.wait_for_function(
-            "() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000
+            "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+            timeout=timeout_ms,
         )
         page.evaluate("() => MathJax.startup.promise")
     page.evaluate("() => document.fonts.ready.then(() => true)")
-    page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=60_000)
+    page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=timeout_ms)
 
 
 def print_chapter(page, pdf: Path) -> None:

@@ -33,6 +33,7 @@ from urllib.parse import unquote, urlsplit
 
 from pageload import PHONE, colour_scheme, settle
 from PIL import Image
+from reader_checks import inject_axe
 from sitepages import SITE, print_book
 
 from advgraphics.plotting import CSS_PX_PER_IN, DISPLAY_WIDTH_IN
@@ -133,12 +134,9 @@ def measure(page, where: str, floors: dict, *, phone=False, desktop=False, print
 
 
 def axe_in_boxes(page) -> list[str]:
-    from axe_playwright_python.sync_playwright import Axe
-
     if not page.evaluate("() => document.querySelector('.advg-figure-scroll[data-reader-wide]')"):
         return []
-    if not page.evaluate("() => typeof axe !== 'undefined'"):
-        page.evaluate(Axe().axe_script)  # axe-core itself, as Axe.run injects it
+    inject_axe(page)
     violations = page.evaluate(
         "options => axe.run({include: [['.advg-figure-scroll[data-reader-wide]']]}, options)"
         ".then(r => r.violations)",

@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from urllib.parse import urlsplit
 
+from sitepages import print_book
+
 PHONE = {"width": 390, "height": 844}
 DESKTOP = {"width": 1280, "height": 800}
 
@@ -94,15 +96,9 @@ def received(page) -> list[tuple[str, int]]:
 
 
 def wait_until_ready(page, timeout_ms=60_000):
-    """Wait until MathJax has typeset the page (if it has math), its fonts are loaded and
-    ``READY`` holds."""
-    if page.evaluate("() => document.querySelector('.math') !== null"):
-        page.wait_for_function(
-            "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-            timeout=timeout_ms,
-        )
-        page.evaluate("() => MathJax.startup.promise")
-    page.evaluate("() => document.fonts.ready.then(() => true)")
+    """Wait until the page is as ``make pdf`` prints it (typeset, fonts loaded, images
+    decoded: ``print_book.wait_until_printable``) and ``READY`` holds."""
+    print_book.wait_until_printable(page, timeout_ms)
     page.wait_for_function(READY, timeout=timeout_ms)
 
 

@@ -58,13 +58,18 @@ WIDTH_AND_COLOUR_RULES = [*CONTRAST_RULES, "link-in-text-block", "target-size"]
 WIDTH_AND_COLOUR_RULES += ["scrollable-region-focusable"]
 
 
-def axe_problems(page, rules: list[str] | None = None) -> list[str]:
-    """axe's violations on the page, as lines: every rule (or only ``rules``) on the whole
-    page, except that the colour-contrast rule skips the code cells' source (see above)."""
+def inject_axe(page) -> None:
+    """axe-core in the page (once), as ``Axe.run`` of axe-playwright-python injects it."""
     from axe_playwright_python.sync_playwright import Axe
 
     if not page.evaluate("() => typeof axe !== 'undefined'"):
-        page.evaluate(Axe().axe_script)  # axe-core itself, as Axe.run injects it
+        page.evaluate(Axe().axe_script)
+
+
+def axe_problems(page, rules: list[str] | None = None) -> list[str]:
+    """axe's violations on the page, as lines: every rule (or only ``rules``) on the whole
+    page, except that the colour-contrast rule skips the code cells' source (see above)."""
+    inject_axe(page)
 
     def only(names):  # axe's options for just these rules (None: no run)
         return {**AXE_OPTIONS, "runOnly": {"type": "rule", "values": names}} if names else None
