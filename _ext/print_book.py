@@ -98,14 +98,20 @@ def wait_until_printable(page, timeout_ms: float = 60_000) -> None:
     page.wait_for_function("() => [...document.images].every(i => i.complete)", timeout=timeout_ms)
 
 
-def print_chapter(page, pdf: Path) -> None:
+def print_chapter(page, pdf: Path, *, text: bool = False) -> str | None:
     """Print the chapter shown in ``page`` (typeset: ``wait_until_printable``) into ``pdf``
     with the site's print styles, every folded cell and solution unfolded. The page is left
     unfolded, in screen media again. The site checks print each chapter with this as they
-    check its page; ``print_book`` joins what they printed."""
+    check its page; ``print_book`` joins what they printed.
+
+    ``text``: return the text the page shows in print media (``document.body.innerText``,
+    read just before printing), else None."""
     page.evaluate(PREPARE)
     page.emulate_media(media="print")
+    shown = None
     try:
+        if text:
+            shown = page.evaluate("() => document.body.innerText")
         pdf.parent.mkdir(parents=True, exist_ok=True)
         page.pdf(
             path=str(pdf),
@@ -121,6 +127,7 @@ def print_chapter(page, pdf: Path) -> None:
         )
     finally:
         page.emulate_media(media="screen")
+    return shown
 
 
 def chapter_pdf(printed: Path, page: str) -> Path:

@@ -88,20 +88,17 @@ def opens_with(page_text: str, title: str) -> bool:
     return normal(title)[:50] in page_text[:300]
 
 
-def chapter_problems(page, pdf, title: str, *, has_figures: bool) -> list[str]:
-    """A chapter printed from ``page`` into ``pdf`` opens with its numbered title (the PDF's
-    first page), numbers its figures with their captions and prints no screen controls (the
-    text the page shows in print media, which is what Chromium prints: reading all of every
-    chapter's PDF back would cost more than the rest of its checks together)."""
+def chapter_problems(pdf, shown: str, title: str, *, has_figures: bool) -> list[str]:
+    """A chapter printed into ``pdf`` opens with its numbered title (the PDF's first page),
+    numbers its figures with their captions and prints no screen controls (``shown``: the
+    text its page showed in print media as it was printed, ``print_chapter(..., text=True)``,
+    which is what Chromium prints: reading all of every chapter's PDF back would cost more
+    than the rest of its checks together)."""
     problems = []
     first = pdf_text(pdf, [0])[0]
     if not opens_with(first, title):
         problems.append(f"printed, it starts with {first[:80]!r}, not {title!r}")
-    page.emulate_media(media="print")
-    try:
-        text = normal(page.evaluate("() => document.body.innerText"))
-    finally:
-        page.emulate_media(media="screen")
+    text = normal(shown)
     if has_figures and not re.search(r"Fig\. \d+\.\d+", text):
         problems.append("printed, it has no numbered figure caption")
     problems += [f"printed, it shows {c!r}" for c in CONTROLS if c in text]

@@ -4,16 +4,20 @@ page it opens, first at 1280 px in light (``desktop_problems``), then at 390 px 
 
 - axe-core (the copy bundled in the pinned axe-playwright-python wheel, run offline) finds no
   critical and no serious violation; the moderate ones are fixed (none is accepted below). At
-  1280 px in light every rule axe has runs on the page; at 390 px in dark, the rules whose
-  outcome can change with the width or the colour scheme alone (``WIDTH_AND_COLOUR_RULES``;
-  the page's markup is the same). Every rule runs at 390 px in dark on one page besides
+  1280 px in light every rule axe has runs on the page as loaded; at 390 px in dark, with its
+  solutions and folded cells opened (their content is checked there), the rules whose outcome
+  can change with the width or the colour scheme alone (``WIDTH_AND_COLOUR_RULES``; the
+  page's markup is the same). Every rule runs at 390 px in dark on one page besides
   (``test_reader.test_page_chrome_at_390_px_dark``): the header, drawers and buttons every
   page shares.
 - axe's colour-contrast rule skips the code cells' source (``.cell_input``): on a chapter that
   is thousands of highlighted tokens, half of axe's time, and each token's colour is fixed by
   its class and the theme. ``test_reader.test_code_colours_read_in_both_themes`` checks every
   class the highlighter's stylesheet defines, in both themes, once -- also the classes no page
-  uses yet. Every other rule runs on the whole page, code included.
+  uses yet. Every other rule runs on the whole page, code included. The skip is made in the
+  rule's own matching (``CONTRAST_SKIPS_CODE``), so that all the rules run in one ``axe.run``:
+  what axe measures of a page once per run (every element's box, its stacking, its visibility)
+  is most of its time, and two runs measured it twice.
 - No formula is a tab stop unless it is wider than the column and scrolls; solution toggles
   are named after their exercise; the page's weight stays in budget.
 - At 390 px the page does not scroll sideways, and an animation player fits its column and
@@ -58,34 +62,42 @@ WIDTH_AND_COLOUR_RULES = [*CONTRAST_RULES, "link-in-text-block", "target-size"]
 WIDTH_AND_COLOUR_RULES += ["scrollable-region-focusable"]
 
 
+# The colour-contrast rule's own test of which elements it checks (axe's "matches"), with the
+# code cells' source left out; axe.configure takes a function for it. (axe keeps its rules in
+# axe._audit: the wheel's axe-core version is pinned, and a missing rule raises here.)
+CONTRAST_SKIPS_CODE = """rules => {
+  for (const id of rules) {
+    const rule = axe._audit.rules.find(r => r.id === id);
+    if (!rule) throw new Error(`axe has no rule ${id}`);
+    if (rule.advgSkipsCode) continue;
+    const own = rule.matches;
+    axe.configure({rules: [{id, matches(node, ...rest) {
+      return !node.closest('.cell_input') && own.call(this, node, ...rest);
+    }}]});
+    rule.advgSkipsCode = true;
+  }
+}"""
+
+
 def inject_axe(page) -> None:
-    """axe-core in the page (once), as ``Axe.run`` of axe-playwright-python injects it."""
+    """axe-core in the page (once), as ``Axe.run`` of axe-playwright-python injects it, its
+    colour-contrast rule skipping the code cells' source (``CONTRAST_SKIPS_CODE``)."""
     from axe_playwright_python.sync_playwright import Axe
 
     if not page.evaluate("() => typeof axe !== 'undefined'"):
         page.evaluate(Axe().axe_script)
+        page.evaluate(CONTRAST_SKIPS_CODE, CONTRAST_RULES)
 
 
 def axe_problems(page, rules: list[str] | None = None) -> list[str]:
     """axe's violations on the page, as lines: every rule (or only ``rules``) on the whole
-    page, except that the colour-contrast rule skips the code cells' source (see above)."""
+    page, in one run, except that the colour-contrast rule skips the code cells' source (see
+    above)."""
     inject_axe(page)
-
-    def only(names):  # axe's options for just these rules (None: no run)
-        return {**AXE_OPTIONS, "runOnly": {"type": "rule", "values": names}} if names else None
-
-    if rules is None:
-        others = {**AXE_OPTIONS, "rules": {r: {"enabled": False} for r in CONTRAST_RULES}}
-        contrast = only(CONTRAST_RULES)
-    else:
-        others = only([r for r in rules if r not in CONTRAST_RULES])
-        contrast = only([r for r in rules if r in CONTRAST_RULES])
+    only = {"runOnly": {"type": "rule", "values": rules}}
+    options = AXE_OPTIONS if rules is None else {**AXE_OPTIONS, **only}
     violations = page.evaluate(
-        """async ([others, contrast]) => [
-             ...(others ? (await axe.run(document, others)).violations : []),
-             ...(contrast ? (await axe.run({exclude: [['.cell_input']]}, contrast)).violations
-                          : [])]""",
-        [others, contrast],
+        "async options => (await axe.run(document, options)).violations", options
     )
     found = []
     for v in violations:
@@ -123,8 +135,9 @@ def desktop_problems(page, path: Path) -> list[str]:
 
 
 def phone_problems(page) -> list[str]:
-    """At 390 px in dark (the page resized and its colour scheme switched): axe's
-    ``WIDTH_AND_COLOUR_RULES``, sideways scrolling, animation players."""
+    """At 390 px in dark (the page resized and its colour scheme switched, its solutions and
+    folded cells opened): axe's ``WIDTH_AND_COLOUR_RULES``, sideways scrolling, animation
+    players."""
     problems = [f"390 px, dark: {v}" for v in axe_problems(page, WIDTH_AND_COLOUR_RULES)]
     wide = page.evaluate(WIDER_THAN_PAGE)
     if wide["scroll"] > wide["inner"]:

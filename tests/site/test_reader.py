@@ -7,7 +7,7 @@ TeX (the site's CSS rule for every ``.math`` element; ``test_site`` checks that 
 formulas are in one); the sidebar toggles work at every width; every control shows a focus
 ring; search snippets hold no TeX; every colour the code highlighter uses reads against the
 code background in both themes (axe's contrast rule skips the code cells' source:
-``reader_checks``).
+``reader_checks``), and that skip leaves out the code cells' source and nothing else.
 """
 
 from __future__ import annotations
@@ -220,6 +220,34 @@ def test_code_colours_read_in_both_themes(site_url, browser):
         assert not problems, "code colours below 4.5:1:\n- " + "\n- ".join(problems)
     finally:
         context.close()
+
+
+# Grey on white (2.3:1) in a code cell's source, outside it, and in a code cell's output; an
+# image without alt text in the source.
+LOW_CONTRAST = """<!doctype html><html lang="en"><head><title>contrast</title></head><body>
+<main><h1>Contrast</h1>
+<div class="cell_input"><pre><span id="in-code" style="color:#aaa">x = 1</span></pre>
+  <img id="no-alt" src="data:image/gif;base64,R0lGODlhAQABAAAAACw="></div>
+<div class="cell_output"><p id="in-output" style="color:#aaa">an output</p></div>
+<p id="in-text" style="color:#aaa">some prose</p></main></body></html>"""
+
+
+def test_axe_contrast_skips_the_code_source_and_nothing_else(browser):
+    """In one ``axe.run`` (``reader_checks.axe_problems``): low contrast in a code cell's
+    source is left to ``test_code_colours_read_in_both_themes``; in its output and in the
+    prose it is found, and every other rule still checks the source (an image without alt)."""
+    context = browser.new_context()
+    try:
+        page = context.new_page()
+        page.set_content(LOW_CONTRAST)
+        found = " ".join(axe_problems(page))
+        found_again = " ".join(axe_problems(page))  # the skip is configured once per page
+    finally:
+        context.close()
+    assert "color-contrast (2x)" in found, found
+    assert "#in-output" in found and "#in-text" in found and "#in-code" not in found, found
+    assert "image-alt" in found and "#no-alt" in found, found
+    assert found_again == found
 
 
 def test_search_snippets_hold_no_tex(site_url, browser):

@@ -10,12 +10,14 @@ readers meets it: on a desktop, on a phone in dark, in print.
   from the documented harmless ones below), every image has alt text and loads;
 - runs the reader checks at 1280 px (``reader_checks.desktop_problems``: axe, tab stops,
   solution toggles, weight);
-- switches to the dark colour scheme and resizes to 390 px, as a phone shows the page, and
-  runs the reader checks there (``reader_checks.phone_problems``);
-- opens the solutions and folded cells and measures every figure at 390 px in dark and
-  light, at 1280 and 1600 px and printed (``figure_checks.figure_problems``);
-- prints the page if it is a chapter of the book, as ``make pdf`` does
-  (``print_book.print_chapter``), and checks the printout (``print_checks.chapter_problems``).
+- prints the page if it is a chapter of the book, as ``make pdf`` does, from the page as
+  loaded (``print_book.print_chapter``), and checks the printout
+  (``print_checks.chapter_problems``);
+- opens the solutions and folded cells (as printing does), switches to the dark colour scheme
+  and resizes to 390 px, as a phone shows the page, and runs the reader checks there
+  (``reader_checks.phone_problems``), the opened solutions included;
+- measures every figure at 390 px in dark and light, at 1280 and 1600 px and printed
+  (``figure_checks.figure_problems``).
 
 Every problem on the page is reported, not only the first. Over the whole site: every internal
 link resolves, anchors included.
@@ -31,7 +33,7 @@ from urllib.parse import unquote, urljoin, urlsplit
 import figure_checks
 import pytest
 import reader_checks
-from pageload import DESKTOP, PHONE, colour_scheme, open_page, resize, settle, wait_until_ready
+from pageload import DESKTOP, PHONE, colour_scheme, open_page, resize, wait_until_ready
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from print_checks import PRINTED, chapter_problems, chapters
 from sitepages import SITE, print_book, site_pages
@@ -151,24 +153,20 @@ def test_page(path, site_url, browser):
             pytest.fail(f"{page_id(path)}: not typeset and ready within 60 s")
         problems += site_problems(page)
         problems += reader_checks.desktop_problems(page, path)
+        title = CHAPTERS.get(page_id(path))
+        if title is not None:
+            # printed as make pdf prints it: as loaded in the desktop window, light, screen
+            # media (print_chapter opens the solutions and folded cells first)
+            pdf = print_book.chapter_pdf(PRINTED, page_id(path))
+            shown = print_book.print_chapter(page, pdf, text=True)
+            has_figures = 'caption-number">Fig.' in html
+            problems += chapter_problems(pdf, shown, title, has_figures=has_figures)
+        page.evaluate(print_book.PREPARE)  # solutions and folded cells open, as printed
         colour_scheme(page, "dark")
         resize(page, PHONE)
         problems += reader_checks.phone_problems(page)
-        page.evaluate(print_book.PREPARE)  # solutions and folded cells open
         if "<img" in html:
             problems += figure_checks.figure_problems(page)
-        title = CHAPTERS.get(page_id(path))
-        if title is not None:
-            # printed as make pdf prints it: from the desktop window, light, screen media (the
-            # figure boxes laid out there: the resize handlers' tab stops do not print)
-            page.emulate_media(media="screen")
-            colour_scheme(page, "light")
-            page.set_viewport_size(print_book.VIEWPORT)
-            settle(page)
-            pdf = print_book.chapter_pdf(PRINTED, page_id(path))
-            print_book.print_chapter(page, pdf)
-            has_figures = 'caption-number">Fig.' in html
-            problems += chapter_problems(page, pdf, title, has_figures=has_figures)
     finally:
         visit.close()
     problems += visit_problems(visit)
