@@ -8,6 +8,7 @@ open; ``received`` lists what the page has loaded and its size.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from urllib.parse import urlsplit
 
@@ -57,14 +58,10 @@ def open_page(browser, url, viewport, *, dark=False, javascript=True, block=None
     )
     page = context.new_page()
     visit = Visit(context, page)
-    origin = urlsplit(url).netloc
 
-    def route(route):
-        if urlsplit(route.request.url).netloc not in (origin, ""):
-            visit.outside.append(route.request.url)
-            route.abort()
-        else:
-            route.continue_()
+    def refuse(route):
+        visit.outside.append(route.request.url)
+        route.abort()
 
     page.add_init_script(f"performance.setResourceTimingBufferSize({RESOURCE_ENTRIES})")
 
@@ -75,11 +72,20 @@ def open_page(browser, url, viewport, *, dark=False, javascript=True, block=None
     page.on("console", console)
     page.on("pageerror", lambda e: visit.console.append(f"uncaught: {e}"))
     page.on("requestfailed", lambda r: visit.failed.append(r.url))
-    page.route("**/*", route)
+    page.route(elsewhere(url), refuse)
     if block:
         page.route(block, lambda route: route.abort())
     page.goto(url, wait_until="load")
     return visit
+
+
+def elsewhere(url: str) -> re.Pattern:
+    """The addresses on another host than ``url``'s (data: and blob: ones are the page's own).
+    Playwright matches a route's pattern in its driver: a request this does not match goes on
+    without a call into Python (routing every request through Python, as "**/*" does, cost
+    a page's load 1.5 CPU-seconds)."""
+    parts = urlsplit(url)
+    return re.compile(rf"^(?!{re.escape(f'{parts.scheme}://{parts.netloc}')}(/|$)|data:|blob:)")
 
 
 RESOURCE_ENTRIES = 100_000  # the browser's default, 250, would drop a large page's entries

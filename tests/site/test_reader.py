@@ -222,6 +222,28 @@ def test_code_colours_read_in_both_themes(site_url, browser):
         context.close()
 
 
+def test_requests_that_leave_the_site_are_refused_and_recorded(site_url, browser):
+    """``pageload.open_page`` refuses every request to another host (by name or address),
+    port or scheme, and records it; the site's own requests, and data: ones, go through."""
+    port = int(site_url.rsplit(":", 1)[1])
+    away = [
+        "http://example.invalid/x.js",
+        f"http://127.0.0.1:{port + 1}/x.js",
+        f"http://localhost:{port}/x.js",
+        f"https://{site_url.split('//')[1]}/x.js",
+    ]
+    visit = open_page(browser, f"{site_url}/search.html", DESKTOP)
+    try:
+        fetched = visit.page.evaluate(
+            "urls => Promise.all(urls.map(u => fetch(u).then(r => r.status, () => 'refused')))",
+            [f"{site_url}/search.html", "data:text/plain,x", *away],
+        )
+    finally:
+        visit.close()
+    assert fetched == [200, 200, *["refused"] * len(away)], fetched
+    assert sorted(visit.outside) == sorted(away), visit.outside
+
+
 # Grey on white (2.3:1) in a code cell's source, outside it, and in a code cell's output; an
 # image without alt text in the source.
 LOW_CONTRAST = """<!doctype html><html lang="en"><head><title>contrast</title></head><body>
