@@ -223,16 +223,19 @@ def test_code_colours_read_in_both_themes(site_url, browser):
 
 
 def test_requests_that_leave_the_site_are_refused_and_recorded(site_url, browser):
-    """``pageload.open_page`` refuses every request to another host (by name or address),
-    port or scheme, and records it; the site's own requests, and data: ones, go through."""
+    """``pageload.open_page`` refuses every request to another host, by name or address, over
+    http or https (the machine's own name, localhost, too: only the site's address reaches the
+    site), and records it; the site's own requests, and data: ones, go through."""
     port = int(site_url.rsplit(":", 1)[1])
     away = [
         "http://example.invalid/x.js",
-        f"http://127.0.0.1:{port + 1}/x.js",
-        f"http://localhost:{port}/x.js",
-        f"https://{site_url.split('//')[1]}/x.js",
+        "https://example.com/x.js",
+        "http://192.0.2.1/x.js",
+        f"http://localhost:{port}/search.html",
     ]
     visit = open_page(browser, f"{site_url}/search.html", DESKTOP)
+    why = {}  # the browser's reason for each failed request
+    visit.page.on("requestfailed", lambda r: why.setdefault(r.url, r.failure))
     try:
         fetched = visit.page.evaluate(
             "urls => Promise.all(urls.map(u => fetch(u).then(r => r.status, () => 'refused')))",
@@ -242,6 +245,9 @@ def test_requests_that_leave_the_site_are_refused_and_recorded(site_url, browser
         visit.close()
     assert fetched == [200, 200, *["refused"] * len(away)], fetched
     assert sorted(visit.outside) == sorted(away), visit.outside
+    assert not visit.failed, visit.failed
+    # refused by the browser itself (the proxy that is not there), not by a network that is down
+    assert all(why[u] == "net::ERR_PROXY_CONNECTION_FAILED" for u in away[:3]), why
 
 
 # Grey on white (2.3:1) in a code cell's source, outside it, and in a code cell's output; an

@@ -33,7 +33,7 @@ from urllib.parse import unquote, urljoin, urlsplit
 import figure_checks
 import pytest
 import reader_checks
-from pageload import DESKTOP, PHONE, colour_scheme, open_page, resize, wait_until_ready
+from pageload import DESKTOP, PHONE, colour_scheme, new_context, open_in, resize, wait_until_ready
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 from print_checks import PRINTED, chapter_problems, chapters
 from sitepages import SITE, print_book, site_pages
@@ -125,7 +125,7 @@ def visit_problems(visit) -> list[str]:
     real_errors = [m for m in visit.console if not any(h.search(m) for h in HARMLESS_CONSOLE)]
     if real_errors:
         problems.append(f"console errors: {real_errors[:5]}")
-    local = [u for u in visit.failed if u not in visit.outside and "favicon" not in u]
+    local = [u for u in visit.failed if "favicon" not in u]
     if local:
         problems.append(f"requests that failed: {local[:5]}")
     return problems
@@ -135,8 +135,23 @@ def visit_problems(visit) -> list[str]:
 LARGEST_FIRST = sorted(PAGES, key=lambda p: -p.stat().st_size)
 
 
+@pytest.fixture(scope="module")
+def reader(browser):
+    """A reader's browser (1280 px, light) that goes from page to page of the book: each test
+    process opens its pages in one context, so the theme's files come from its cache after the
+    first page (a fresh context each time compiled MathJax and the theme's scripts again,
+    about 2 CPU-seconds a page). The pages' own state does not carry over: each is a new tab,
+    its colour scheme and size set on the tab, and it starts with the empty storage of a first
+    visit (the theme keeps the last colour scheme in localStorage); a first, cold visit is
+    what test_reader's pages see, each in a fresh context."""
+    context = new_context(browser, DESKTOP)
+    context.add_init_script("localStorage.clear(); sessionStorage.clear();")
+    yield context
+    context.close()
+
+
 @pytest.mark.parametrize("path", LARGEST_FIRST, ids=[page_id(p) for p in LARGEST_FIRST])
-def test_page(path, site_url, browser):
+def test_page(path, site_url, reader):
     html = path.read_text(encoding="utf-8")
     redirect = REDIRECT.search(html)
     if redirect:
@@ -144,7 +159,7 @@ def test_page(path, site_url, browser):
         target = (path.parent / redirect.group(1)).resolve()
         assert target in PAGES, f"{page_id(path)} forwards to {redirect.group(1)}, not a page"
         return
-    visit = open_page(browser, f"{site_url}/{page_id(path)}", DESKTOP)
+    visit = open_in(reader, f"{site_url}/{page_id(path)}")
     page, problems = visit.page, []
     try:
         try:
