@@ -189,6 +189,38 @@ def test_separate_labels_moves_colliding_annotations_apart():
     plt.close(fig)
 
 
+def test_separate_labels_lays_several_axes_out_with_one_draw():
+    fig, axes = plotting.figure("wide", ncols=2)
+    for ax in axes:
+        ax.plot([0, 1], [0, 1])
+        for name in ("$t_1$", "$t_2$", "$t_3$"):
+            ax.annotate(name, (0.5, 0.5), textcoords="offset points", xytext=(6, 6))
+    draws = []
+    fig.canvas.mpl_connect("draw_event", lambda event: draws.append(event))
+    plotting.separate_labels(axes)
+    assert len(draws) == 1
+    assert plotting.readability_problems(fig) == []
+    # each axes' labels took the same offsets: they are separated within their own axes
+    assert [t.get_position() for t in axes[0].texts] == [t.get_position() for t in axes[1].texts]
+    plt.close(fig)
+
+
+@pytest.mark.parametrize("function", [plotting.separate_labels, plotting.legend])
+def test_axes_arguments_are_checked(function):
+    fig, ax = plotting.figure()
+    other, ax2 = plotting.figure()
+    ax.plot([0, 1], [0, 1], label="a")
+    ax2.plot([0, 1], [0, 1], label="a")
+    with pytest.raises(TypeError, match="Axes"):
+        function(fig)
+    with pytest.raises(TypeError, match="Axes"):
+        function([])
+    with pytest.raises(ValueError, match="different figures"):
+        function([ax, ax2])
+    plt.close(fig)
+    plt.close(other)
+
+
 def test_one_legend_for_several_axes_lists_each_label_once():
     fig, axes = plotting.figure("wide", ncols=2)
     axes[0].plot([0, 1], [0, 1], label="a")

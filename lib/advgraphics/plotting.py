@@ -67,6 +67,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import HTML
 from matplotlib.animation import FuncAnimation
+from matplotlib.axes import Axes
 
 from advgraphics.validation import as_finite_array, check_count, check_positive
 
@@ -232,6 +233,16 @@ class FigureReadabilityWarning(UserWarning):
     """A figure breaks one of the book's figure rules (small text, legend on data, collisions)."""
 
 
+def _axes_of(ax: Any, who: str) -> list[Any]:
+    """``ax`` (an Axes, or a list, tuple or array of Axes of one figure) as a list of Axes."""
+    axes = list(np.ravel(ax)) if isinstance(ax, (list, tuple, np.ndarray)) else [ax]
+    if not axes or not all(isinstance(a, Axes) for a in axes):
+        raise TypeError(f"{who} takes a matplotlib Axes or a sequence of them, not {ax!r}")
+    if any(a.figure is not axes[0].figure for a in axes):
+        raise ValueError(f"{who}: the axes belong to different figures")
+    return axes
+
+
 def legend(ax: Any, *, ncols: int = 3, **kwargs: Any) -> Any:
     """The legend of ``ax``, outside and below the axes, never over the data.
 
@@ -251,7 +262,7 @@ def legend(ax: Any, *, ncols: int = 3, **kwargs: Any) -> Any:
     if "loc" in kwargs or "bbox_to_anchor" in kwargs:
         raise TypeError("plotting.legend places the legend itself (below the axes); drop loc")
     check_count(ncols, "ncols", minimum=1)
-    axes = list(np.ravel(ax)) if isinstance(ax, (list, tuple, np.ndarray)) else [ax]
+    axes = _axes_of(ax, "legend")
     entries: dict[str, Any] = {}
     for one in axes:
         for handle, label in zip(*one.get_legend_handles_labels(), strict=True):
@@ -406,32 +417,46 @@ def separate_labels(ax: Any) -> None:
 
     Each annotation placed with ``textcoords="offset points"`` keeps its point and
     tries the offsets of ``_LABEL_OFFSETS`` in turn, keeping the first at which it
-    overlaps no label placed before it; an annotation that fits nowhere keeps its
-    place (and :func:`readability_problems` reports it).
+    overlaps no label of its axes placed before it; an annotation that fits nowhere
+    keeps its place (and :func:`readability_problems` reports it).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes, or a sequence or array of Axes of one figure
+        One axes, or several (e.g. the array ``figure`` returns): the figure is laid
+        out once, by one draw, for all of them (a draw costs as much as saving the
+        figure), and each one's labels are separated from each other.
     """
-    fig = ax.figure
-    fig._advg_checking = True  # the draws here are layout, not the page's
+    group = _axes_of(ax, "separate_labels")
+    fig = group[0].figure
+    fig._advg_checking = True  # the draw here is layout, not the page's
     try:
         fig.canvas.draw()
         renderer = fig.canvas.get_renderer()
-        placed: list[Any] = []
-        for text in list(ax.texts):
-            if not text.get_visible() or not text.get_text().strip():
-                continue
-            movable = getattr(text, "anncoords", None) == "offset points"
-            original = text.get_position() if movable else None
-            for offset in [original, *_LABEL_OFFSETS] if movable else [None]:
-                if offset is not None:
-                    text.set_position(offset)
-                box = text.get_window_extent(renderer)
-                if not any(_overlaps(box, other) for other in placed):
-                    break
-            else:
-                text.set_position(original)
-                box = text.get_window_extent(renderer)
-            placed.append(box)
+        for one in group:
+            _separate(one, renderer)
     finally:
         fig._advg_checking = False
+
+
+def _separate(ax: Any, renderer: Any) -> None:
+    """``separate_labels`` for one axes of a figure just drawn with ``renderer``."""
+    placed: list[Any] = []
+    for text in list(ax.texts):
+        if not text.get_visible() or not text.get_text().strip():
+            continue
+        movable = getattr(text, "anncoords", None) == "offset points"
+        original = text.get_position() if movable else None
+        for offset in [original, *_LABEL_OFFSETS] if movable else [None]:
+            if offset is not None:
+                text.set_position(offset)
+            box = text.get_window_extent(renderer)
+            if not any(_overlaps(box, other) for other in placed):
+                break
+        else:
+            text.set_position(original)
+            box = text.get_window_extent(renderer)
+        placed.append(box)
 
 
 def _warn_if_unreadable(event: Any) -> None:
