@@ -107,10 +107,12 @@ site-build: setup _build/.library-stamp  ## build the site with every warning an
 # The page checks print each chapter as they check it (tests/site/test_site.py); test_pdf.py
 # then joins those printouts into the book, so it runs after them.
 site: setup  ## open every built page in headless Chromium, print each chapter, join and check the PDF (needs site-build)
+	@tools/await_chromium.sh
 	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs -n 2 --ignore=tests/site/test_pdf.py
 	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs tests/site/test_pdf.py
 
 live: setup  ## JupyterLab in headless Chromium: run a notebook, move its slider, fold a solution
+	@tools/await_chromium.sh
 	$(BIN)/pytest -m live tests/live -rs
 
 published: setup  ## build the site with repository.url set: launch buttons, no warning
