@@ -34,10 +34,18 @@ def _open(browser, url, viewport, **kwargs):
     return visit.context, visit.page, visit
 
 
+# What a page of the book can hold: formulas, a figure, code cells, an exercise's solution.
+CONTENT = ('class="math', "<img", "cell_input", 'class="solution')
+
+
 def _chapter_url(site_url) -> str:
+    """The smallest chapter that holds every kind of content (``CONTENT``): what these tests
+    check is the page's frame (header, sidebars, drawers, buttons), which every page shares,
+    around content of every kind; each page's own content is checked on it by test_site."""
     chapters = [p for p in PAGES if p.parent != SITE]
-    assert chapters, "no chapter pages"
-    return f"{site_url}/{page_id(chapters[len(chapters) // 2])}"
+    full = [p for p in chapters if all(c in p.read_text(encoding="utf-8") for c in CONTENT)]
+    assert full, f"no chapter page holds all of {CONTENT}"
+    return f"{site_url}/{page_id(min(full, key=lambda p: p.stat().st_size))}"
 
 
 def test_page_chrome_at_390_px_dark(site_url, browser):
