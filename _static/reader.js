@@ -70,6 +70,44 @@ function watchFigures() {
   for (const box of boxes) observer.observe(box);
 }
 
+/* Unfolding a solution or a folded code cell changes what scrolls: a long line of code, a
+ * wide equation. pydata-sphinx-theme makes a scrolling code block or output a tab stop on load,
+ * on resize and when elements are added (its addTabStopsToScrollableElements, same selectors),
+ * not when a <details> opens or sphinx-togglebutton shows hidden content; this does it then
+ * (once for each batch of changes, as they are made), and marks wide equations again. */
+const THEME_SCROLLERS = [
+  "pre",
+  ".nboutput > .output_area",
+  ".cell_output > .output",
+  ".jp-RenderedHTMLCommon",
+  ".pst-scrollable-table-container",
+].join(", ");
+
+function markScrollers() {
+  for (const el of document.querySelectorAll(THEME_SCROLLERS)) {
+    el.tabIndex = el.scrollWidth > el.clientWidth || el.scrollHeight > el.clientHeight ? 0 : -1;
+  }
+  markWideEquations();
+}
+
+function isUnfolding(m) {
+  if (m.attributeName === "open") return m.target.tagName === "DETAILS";
+  const had = (m.oldValue || "").split(/\s+/).includes("toggle-hidden");
+  return had !== m.target.classList.contains("toggle-hidden");
+}
+
+function watchUnfolding() {
+  const main = document.getElementById("main-content") || document.body;
+  new MutationObserver((mutations) => {
+    if (mutations.some(isUnfolding)) markScrollers();
+  }).observe(main, {
+    subtree: true,
+    attributes: true,
+    attributeFilter: ["open", "class"],
+    attributeOldValue: true,
+  });
+}
+
 let resizeTimer = null;
 window.addEventListener("resize", () => {
   clearTimeout(resizeTimer);
@@ -121,10 +159,12 @@ function wireSidebarToggles() {
 
 /* Accessible names. A control's name must contain its visible text (WCAG 2.5.3): buttons that
  * show text lose an aria-label that says less. Solution toggles are named after their exercise
- * ("Solution to Exercise 4.1") instead of sphinx-togglebutton's "Toggle hidden content". */
+ * ("Solution to Exercise 4.1") instead of sphinx-togglebutton's "Toggle hidden content". A
+ * control inside a folded solution is not rendered and has no innerText yet: its text content
+ * stands in (a code cell's summary holds both its "Show ..." and its "Hide ..." text). */
 function fixNames() {
   for (const el of document.querySelectorAll("button[aria-label], summary[aria-label]")) {
-    const visible = el.innerText.replace(/\s+/g, " ").trim();
+    const visible = (el.innerText || el.textContent).replace(/\s+/g, " ").trim();
     const label = el.getAttribute("aria-label").trim();
     if (visible && !label.toLowerCase().includes(visible.toLowerCase())) {
       el.removeAttribute("aria-label");
@@ -215,6 +255,7 @@ function cleanSearchResults() {
 document.addEventListener("DOMContentLoaded", () => {
   whenMathTypeset();
   watchFigures();
+  watchUnfolding();
   wireSidebarToggles();
   cleanSearchResults();
   // after the other extensions' own DOMContentLoaded handlers (togglebutton adds its buttons there)

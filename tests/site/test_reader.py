@@ -4,10 +4,11 @@ each; what is checked on every page is in ``reader_checks`` (``test_site.test_pa
 Once: every axe rule at 390 px in dark on one chapter (the header, drawers and buttons every
 page shares); before MathJax has run the math is hidden and, without JavaScript, it shows as
 TeX (the site's CSS rule for every ``.math`` element; ``test_site`` checks that each page's
-formulas are in one); the sidebar toggles work at every width; every control shows a focus
-ring; search snippets hold no TeX; every colour the code highlighter uses reads against the
-code background in both themes (axe's contrast rule skips the code cells' source:
-``reader_checks``), and that skip leaves out the code cells' source and nothing else.
+formulas are in one); the sidebar toggles work at every width; a code block that a reader
+unfolds and that scrolls is a tab stop; every control shows a focus ring; search snippets
+hold no TeX; every colour the code highlighter uses reads against the code background in both
+themes (axe's contrast rule skips the code cells' source: ``reader_checks``), and that skip
+leaves out the code cells' source and nothing else.
 """
 
 from __future__ import annotations
@@ -169,6 +170,44 @@ def test_every_control_shows_focus(site_url, browser):
 def test_some_page_has_solutions(site_url):
     """The solution-toggle check of every page (reader_checks) has something to check."""
     assert any('class="solution' in p.read_text(encoding="utf-8") for p in PAGES)
+
+
+# Solutions holding a folded code cell, by their toggle's and the code cell's ids: opened as a
+# reader opens them, each by its own click.
+FOLDED_CODE_IN_SOLUTIONS = """() => [...document.querySelectorAll('.solution')]
+  .filter(s => s.querySelector('.tag_hide-input details pre'))
+  .map(s => s.id)"""
+SCROLLERS_IN = """(id) => [...document.getElementById(id).querySelectorAll('pre')]
+  .filter(pre => pre.scrollWidth > pre.clientWidth)
+  .map(pre => ({id: pre.id, tabIndex: pre.tabIndex}))"""
+
+
+def test_unfolded_code_that_scrolls_is_a_tab_stop(site_url, browser):
+    """A solution opened by its toggle, and a folded code cell in it opened by its summary:
+    a code line wider than the column scrolls, so its block is a tab stop (reader.js marks it
+    as the theme does on load and on resize, which it does not do when something unfolds)."""
+    candidates = sorted(
+        (p for p in PAGES if re.search(r'class="solution[^"]*"', p.read_text("utf-8"))),
+        key=lambda p: p.stat().st_size,
+    )
+    found = []
+    for path in candidates:
+        context, page, _ = _open(browser, f"{site_url}/{page_id(path)}", DESKTOP)
+        try:
+            wait_until_ready(page)
+            for solution in page.evaluate(FOLDED_CODE_IN_SOLUTIONS):
+                box = page.locator(f'[id="{solution}"]')
+                box.locator(".toggle-button").first.click()
+                for summary in box.locator(".tag_hide-input details > summary").all():
+                    summary.click()
+                found += [(page_id(path), pre) for pre in page.evaluate(SCROLLERS_IN, solution)]
+        finally:
+            context.close()
+        if found:
+            break
+    assert found, "no page has a folded code cell in a solution wider than its column"
+    not_stops = [(where, pre["id"]) for where, pre in found if pre["tabIndex"] != 0]
+    assert not not_stops, f"unfolded code blocks that scroll but are no tab stops: {not_stops}"
 
 
 # WCAG 2's contrast ratio of two CSS colours (rgb()/rgba() as getComputedStyle gives them),
