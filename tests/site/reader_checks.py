@@ -4,12 +4,12 @@ page it opens, first at 1280 px in light (``desktop_problems``), then at 390 px 
 
 - axe-core (the copy bundled in the pinned axe-playwright-python wheel, run offline) finds no
   critical and no serious violation; the moderate ones are fixed (none is accepted below). At
-  1280 px in light every rule axe has runs on the page as loaded; at 390 px in dark, with its
-  solutions and folded cells opened (their content is checked there), the rules whose outcome
-  can change with the width or the colour scheme alone (``WIDTH_AND_COLOUR_RULES``; the
-  page's markup is the same). Every rule runs at 390 px in dark on one page besides
-  (``test_reader.test_page_chrome_at_390_px_dark``): the header, drawers and buttons every
-  page shares.
+  1280 px in light every rule axe has runs on the page with its solutions and folded cells
+  opened (folded, axe leaves their content out as hidden); at 390 px in dark, still opened,
+  the rules whose outcome can change with the width or the colour scheme alone
+  (``WIDTH_AND_COLOUR_RULES``; the page's markup is the same). Every rule runs at 390 px in
+  dark on one page besides, as loaded, folded (``test_reader.test_page_chrome_at_390_px_dark``):
+  the header, drawers and buttons every page shares.
 - axe's colour-contrast rule skips the code cells' source (``.cell_input``): on a chapter that
   is thousands of highlighted tokens, half of axe's time, and each token's colour is fixed by
   its class and the theme. ``test_reader.test_code_colours_read_in_both_themes`` checks every
@@ -114,8 +114,9 @@ WIDER_THAN_PAGE = """() => ({scroll: document.scrollingElement.scrollWidth, inne
 
 
 def desktop_problems(page, path: Path) -> list[str]:
-    """At 1280 px in light, the page as loaded and typeset: axe (every rule), formulas that
-    are tab stops, solution toggles, the page's weight (what it has received)."""
+    """At 1280 px in light, the page typeset, its solutions and folded cells opened
+    (``print_book.PREPARE``): axe (every rule), formulas that are tab stops, solution toggles,
+    the page's weight (what it has received)."""
     problems = [f"1280 px, light: {v}" for v in axe_problems(page)]
     if page.evaluate(TAB_STOP_FORMULAS):
         problems.append(f"{page.evaluate(TAB_STOP_FORMULAS)} formula(s) are tab stops")

@@ -8,14 +8,16 @@ readers meets it: on a desktop, on a phone in dark, in print.
   until it is typeset: ``test_reader.test_math_is_hidden_until_typeset_and_shown_without_js``
   checks that rule once), no request leaves the machine, the console shows no errors (apart
   from the documented harmless ones below), every image has alt text and loads;
-- runs the reader checks at 1280 px (``reader_checks.desktop_problems``: axe, tab stops,
-  solution toggles, weight);
 - prints the page if it is a chapter of the book, as ``make pdf`` does, from the page as
   loaded (``print_book.print_chapter``), and checks the printout
   (``print_checks.chapter_problems``);
-- opens the solutions and folded cells (as printing does), switches to the dark colour scheme
-  and resizes to 390 px, as a phone shows the page, and runs the reader checks there
-  (``reader_checks.phone_problems``), the opened solutions included;
+- opens the solutions and folded cells (as printing does) and runs the reader checks at
+  1280 px (``reader_checks.desktop_problems``: axe, tab stops, solution toggles, weight), so
+  that every axe rule sees what a reader sees who opens them all (axe leaves folded content
+  out as hidden);
+- switches to the dark colour scheme and resizes to 390 px, as a phone shows the page, and
+  runs the reader checks there (``reader_checks.phone_problems``), the opened solutions
+  included;
 - measures every figure at 390 px in dark and light, at 1280 and 1600 px and printed
   (``figure_checks.figure_problems``).
 
@@ -167,16 +169,19 @@ def test_page(path, site_url, reader):
         except PlaywrightTimeout:
             pytest.fail(f"{page_id(path)}: not typeset and ready within 60 s")
         problems += site_problems(page)
-        problems += reader_checks.desktop_problems(page, path)
         title = CHAPTERS.get(page_id(path))
         if title is not None:
             # printed as make pdf prints it: as loaded in the desktop window, light, screen
-            # media (print_chapter opens the solutions and folded cells first)
+            # media (print_chapter opens the solutions and folded cells first, and leaves
+            # them open)
             pdf = print_book.chapter_pdf(PRINTED, page_id(path))
             shown = print_book.print_chapter(page, pdf, text=True)
             has_figures = 'caption-number">Fig.' in html
             problems += chapter_problems(pdf, shown, title, has_figures=has_figures)
         page.evaluate(print_book.PREPARE)  # solutions and folded cells open, as printed
+        # every axe rule then sees the solutions and folded cells too (folded, axe skips them
+        # as hidden); the folded page's own markup is test_reader's page-chrome check
+        problems += reader_checks.desktop_problems(page, path)
         colour_scheme(page, "dark")
         resize(page, PHONE)
         problems += reader_checks.phone_problems(page)
