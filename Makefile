@@ -39,6 +39,17 @@ LAB_START := pipeline.ipynb
 LAB_FLAGS ?=
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 
+# Only make nbval needs nbval's plugin (jupyter_client, nbformat): it costs every other pytest
+# process 2 to 4 s of start-up. The checks make site, live, env and published run the tests
+# with their marker from where those are (*_TESTS below), so that their processes (three for
+# each -n 2) do not import every unit test module only to deselect it: 9 s each. A test with
+# one of those markers anywhere else is refused (tests/conftest.py reads these four lines).
+NO_NBVAL := -p no:nbval
+SITE_TESTS := tests/site
+LIVE_TESTS := tests/live
+ENV_TESTS := tests/test_binder.py tests/test_colab.py
+PUBLISH_TESTS := tests/test_published_build.py
+
 .PHONY: help setup book test lint unit nbval side-by-side site-build published site live env lab execute bench clean distclean
 
 help:  ## list the commands
@@ -91,12 +102,11 @@ lint: setup  ## ruff: lint and format check (library, tests, notebooks)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
-# -p no:nbval: the notebooks are `make nbval`'s; nbval's plugin (jupyter_client, nbformat)
-# costs every process of the run 1.7 s of start-up otherwise. --dist worksteal: a worker
-# that runs out takes tests queued for the other, so both finish together.
+# --dist worksteal: a worker that runs out takes tests queued for the other, so both finish
+# together.
 unit: setup  ## the library's unit and property tests, and the notebooks' bookkeeping
-	$(BIN)/pytest -m "not site and not live and not env and not publish" -n 2 --dist worksteal -p no:nbval \
-	  --ignore=tests/site --ignore=tests/live
+	$(BIN)/pytest $(NO_NBVAL) -m "not site and not live and not env and not publish" -n 2 --dist worksteal \
+	  --ignore=$(SITE_TESTS) --ignore=$(LIVE_TESTS)
 
 nbval: setup  ## re-execute every notebook and compare with its stored outputs
 	PYTHONPATH=tests $(BIN)/pytest $(NBVAL_FLAGS) chapters
@@ -108,18 +118,19 @@ site-build: setup _build/.library-stamp  ## build the site with every warning an
 # then joins those printouts into the book, so it runs after them.
 site: setup  ## open every built page in headless Chromium, print each chapter, join and check the PDF (needs site-build)
 	@tools/await_chromium.sh
-	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs -n 2 --ignore=tests/site/test_pdf.py
-	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest -m site -rs tests/site/test_pdf.py
+	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest $(NO_NBVAL) -m site -rs -n 2 $(SITE_TESTS) \
+	  --ignore=$(SITE_TESTS)/test_pdf.py
+	ADVG_SITE_REQUIRED=$${CI:-} $(BIN)/pytest $(NO_NBVAL) -m site -rs $(SITE_TESTS)/test_pdf.py
 
 live: setup  ## JupyterLab in headless Chromium: run a notebook, move its slider, fold a solution
 	@tools/await_chromium.sh
-	$(BIN)/pytest -m live tests/live -rs
+	$(BIN)/pytest $(NO_NBVAL) -m live -rs $(LIVE_TESTS)
 
 published: setup  ## build the site with repository.url set: launch buttons, no warning
-	$(BIN)/pytest -m publish -rs tests/test_published_build.py
+	$(BIN)/pytest $(NO_NBVAL) -m publish -rs $(PUBLISH_TESTS)
 
 env: setup  ## build the Binder environment and simulate the Colab first cell, each in a fresh venv
-	$(BIN)/pytest -m env -rs -n 2 --ignore=tests/site --ignore=tests/live
+	$(BIN)/pytest $(NO_NBVAL) -m env -rs -n 2 $(ENV_TESTS)
 
 lab: setup  ## JupyterLab on the chapters, opened at the first page (MyST rendered; works as root)
 	@echo "JupyterLab on $(LAB_ROOT)/: open the address it prints below (.../lab/tree/$(LAB_START)?token=...); Ctrl-C stops it."

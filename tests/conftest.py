@@ -1,15 +1,19 @@
-"""Shared test settings: hypothesis profiles (deterministic in CI); one import skipped."""
+"""Shared test settings: hypothesis profiles (deterministic in CI); one import skipped; tests
+marked for a separately run check only where that check runs them."""
 
 import os
 import sys
+from pathlib import Path
 
+import marker_places
+import pytest
 from hypothesis import HealthCheck, settings
 
 # jsonschema (imported by nbformat, which the notebook bookkeeping tests use) imports
 # rfc3987_syntax, when installed, only to check the "iri" string formats, and that
 # builds a parser at import: 1.2 s in every test process. No test checks those formats
-# (nbformat validates without format checks), so the tests run without it. (`make unit`
-# loads no nbval plugin, which would import nbformat before this file.)
+# (nbformat validates without format checks), so the tests run without it. (Only `make nbval`
+# loads nbval's plugin, which would import nbformat before this file.)
 sys.modules.setdefault("rfc3987_syntax", None)
 
 settings.register_profile(
@@ -22,3 +26,19 @@ settings.register_profile(
 )
 settings.register_profile("dev", max_examples=100, deadline=None)
 settings.load_profile("ci" if os.environ.get("CI") else "dev")
+
+
+@pytest.hookimpl(tryfirst=True)  # before -m deselects them
+def pytest_collection_modifyitems(config, items):
+    """Refuse a test marked site, live, env or publish outside the places its make target runs
+    (tests/marker_places.py)."""
+    where = marker_places.places((marker_places.ROOT / "Makefile").read_text())
+    tests = []
+    for item in items:
+        path = Path(str(item.path)).resolve()
+        if marker_places.ROOT in path.parents:
+            relative = path.relative_to(marker_places.ROOT)
+            tests.append((item.nodeid, relative, {m.name for m in item.iter_markers()}))
+    wrong = marker_places.misplaced(tests, where)
+    if wrong:
+        raise pytest.UsageError("tests no make target runs:\n" + "\n".join(wrong))
