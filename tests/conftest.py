@@ -3,7 +3,6 @@ marked for a separately run check only where that check runs them."""
 
 import os
 import sys
-from pathlib import Path
 
 import marker_places
 import pytest
@@ -32,13 +31,4 @@ settings.load_profile("ci" if os.environ.get("CI") else "dev")
 def pytest_collection_modifyitems(config, items):
     """Refuse a test marked site, live, env or publish outside the places its make target runs
     (tests/marker_places.py)."""
-    where = marker_places.places((marker_places.ROOT / "Makefile").read_text())
-    tests = []
-    for item in items:
-        path = Path(str(item.path)).resolve()
-        if marker_places.ROOT in path.parents:
-            relative = path.relative_to(marker_places.ROOT)
-            tests.append((item.nodeid, relative, {m.name for m in item.iter_markers()}))
-    wrong = marker_places.misplaced(tests, where)
-    if wrong:
-        raise pytest.UsageError("tests no make target runs:\n" + "\n".join(wrong))
+    marker_places.refuse_misplaced(items)

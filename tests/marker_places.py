@@ -3,13 +3,16 @@
 ``make site``, ``live``, ``env`` and ``published`` run the tests with their marker from those
 places only, so that their pytest processes do not import every unit test module to deselect
 it; ``make unit`` runs everything without those markers. A test with one of the markers
-anywhere else would run in neither: ``tests/conftest.py`` refuses it (``misplaced``).
+anywhere else would run in neither: ``tests/conftest.py`` refuses it at collection
+(``refuse_misplaced``).
 """
 
 from __future__ import annotations
 
 import re
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 # the Makefile's variable for each marker
@@ -45,3 +48,17 @@ def misplaced(tests, where: dict[str, list[str]]) -> list[str]:
             if not any(path == p or p in path.parents for p in allowed):
                 out.append(f"{test_id} (marked {marker}: belongs in {' or '.join(where[marker])})")
     return out
+
+
+def refuse_misplaced(items) -> None:
+    """Raise pytest.UsageError naming each collected test (pytest items) that is outside its
+    marker's places in the Makefile; tests outside the repository are not looked at."""
+    tests = []
+    for item in items:
+        path = Path(str(item.path)).resolve()
+        if ROOT in path.parents:
+            relative = path.relative_to(ROOT)
+            tests.append((item.nodeid, relative, {m.name for m in item.iter_markers()}))
+    wrong = misplaced(tests, places((ROOT / "Makefile").read_text()))
+    if wrong:
+        raise pytest.UsageError("tests no make target runs:\n" + "\n".join(wrong))

@@ -1,13 +1,12 @@
 """The tests of make site, live, env and published are where those targets run them
-(tests/marker_places.py, and the collection hook in tests/conftest.py that applies it)."""
+(tests/marker_places.py, whose refuse_misplaced tests/conftest.py calls at collection)."""
 
 from __future__ import annotations
 
 import types
 
-import conftest
 import pytest
-from marker_places import ROOT, VARIABLES, misplaced, places
+from marker_places import ROOT, VARIABLES, misplaced, places, refuse_misplaced
 
 MAKEFILE = (ROOT / "Makefile").read_text()
 
@@ -58,8 +57,9 @@ def _item(path, *markers):
 
 
 def test_collection_refuses_a_marked_test_no_target_runs():
-    conftest.pytest_collection_modifyitems(
-        None, [_item("tests/site/test_site.py", "site"), _item("tests/test_colab.py", "env")]
+    refuse_misplaced(
+        [_item("tests/site/test_site.py", "site"), _item("tests/test_colab.py", "env")]
     )
+    refuse_misplaced([_item("../elsewhere/test_x.py", "site")])  # not this repository's
     with pytest.raises(pytest.UsageError, match=r"tests/test_bezier\.py::t \(marked live"):
-        conftest.pytest_collection_modifyitems(None, [_item("tests/test_bezier.py", "live")])
+        refuse_misplaced([_item("tests/test_bezier.py", "live")])
