@@ -43,7 +43,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 # process 2 to 4 s of start-up. The checks make site, live, env and published run the tests
 # with their marker from where those are (*_TESTS below), so that their processes (three for
 # each -n 2) do not import every unit test module only to deselect it: 9 s each. A test with
-# one of those markers anywhere else is refused (tests/conftest.py reads these four lines).
+# one of those markers anywhere else is refused (tests/marker_places.py reads these four lines).
 NO_NBVAL := -p no:nbval
 SITE_TESTS := tests/site
 LIVE_TESTS := tests/live

@@ -172,8 +172,8 @@ def test_some_page_has_solutions(site_url):
     assert any('class="solution' in p.read_text(encoding="utf-8") for p in PAGES)
 
 
-# Solutions holding a folded code cell, by their toggle's and the code cell's ids: opened as a
-# reader opens them, each by its own click.
+# The ids of the solutions that hold a folded code cell, and the code blocks in one of them that
+# scroll sideways.
 FOLDED_CODE_IN_SOLUTIONS = """() => [...document.querySelectorAll('.solution')]
   .filter(s => s.querySelector('.tag_hide-input details pre'))
   .map(s => s.id)"""
@@ -187,7 +187,7 @@ def test_unfolded_code_that_scrolls_is_a_tab_stop(site_url, browser):
     a code line wider than the column scrolls, so its block is a tab stop (reader.js marks it
     as the theme does on load and on resize, which it does not do when something unfolds)."""
     candidates = sorted(
-        (p for p in PAGES if re.search(r'class="solution[^"]*"', p.read_text("utf-8"))),
+        (p for p in PAGES if 'class="solution' in p.read_text(encoding="utf-8")),
         key=lambda p: p.stat().st_size,
     )
     found = []

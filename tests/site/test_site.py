@@ -178,7 +178,8 @@ def test_page(path, site_url, reader):
             shown = print_book.print_chapter(page, pdf, text=True)
             has_figures = 'caption-number">Fig.' in html
             problems += chapter_problems(pdf, shown, title, has_figures=has_figures)
-        page.evaluate(print_book.PREPARE)  # solutions and folded cells open, as printed
+        else:
+            page.evaluate(print_book.PREPARE)  # solutions and folded cells open, as printed
         # every axe rule then sees the solutions and folded cells too (folded, axe skips them
         # as hidden); the folded page's own markup is test_reader's page-chrome check
         problems += reader_checks.desktop_problems(page, path)
