@@ -12,7 +12,10 @@ keeps the rule wherever it shows a figure image no narrower than its *floor*,
 
 which this test computes from the image file itself: its width in pixels and the dpi it
 records (a PNG's pHYs chunk; an animation frame's WebP EXIF). On every page with figures, its
-solutions and folded cells opened as a reader opens them, every figure image is measured:
+solutions and folded cells opened as a reader opens them, every figure image is measured
+(``test_site.test_page`` measures in the order that lays the page out the fewest times:
+``desktop_and_print_problems`` at 1280 and 1600 px and printed, then ``phone_problems`` at
+390 px in light and in dark):
 
 - at 390 px, light and dark (the theme frames dark images with padding, so the image's content
   box is measured): at least its floor; the page does not scroll sideways; a figure box that
@@ -31,7 +34,7 @@ from __future__ import annotations
 
 from urllib.parse import unquote, urlsplit
 
-from pageload import PHONE, colour_scheme, settle
+from pageload import PHONE, settle
 from PIL import Image
 from reader_checks import inject_axe
 from sitepages import SITE, print_book
@@ -148,19 +151,18 @@ def axe_in_boxes(page) -> list[str]:
     ]
 
 
-def figure_problems(page) -> list[str]:
-    """Every figure image of ``page`` measured as the module says. The page is shown at 390 px
-    in dark, its solutions and folded cells opened (``print_book.PREPARE``); it is left at the
-    printed text width, in print media, in light."""
-    floors: dict = {}
-    settle(page)  # (unfolded figures observed by reader.js)
-    problems = measure(page, "390 px, dark", floors, phone=True)
-    colour_scheme(page, "light")
-    problems += measure(page, "390 px, light", floors, phone=True)
-    problems += axe_in_boxes(page)
+def desktop_and_print_problems(page, floors: dict) -> list[str]:
+    """Every figure image of ``page`` at 1280 px, as the page is (the desktop window, light,
+    its solutions and folded cells opened: ``print_book.PREPARE``), and at 1600 px, then
+    printed. The page is left in screen media at the printed text width. ``floors``: the
+    images' floors found so far (``floor_px``), shared with ``phone_problems``."""
+    size = page.viewport_size
+    assert size == DESKTOPS[0], f"the page is at {size}, not {DESKTOPS[0]}"
+    problems = []
     for viewport in DESKTOPS:
-        page.set_viewport_size(viewport)
-        settle(page)
+        if viewport != size:
+            page.set_viewport_size(viewport)
+        settle(page)  # (unfolded figures observed by reader.js)
         wide = "wide" if viewport is DESKTOPS[-1] else True
         problems += measure(page, f"{viewport['width']} px", floors, desktop=wide)
     page.emulate_media(media="print")
@@ -168,4 +170,16 @@ def figure_problems(page) -> list[str]:
     page.set_viewport_size({"width": int(width), "height": 1000})
     settle(page)
     problems += measure(page, "printed", floors, printed=int(width))
+    page.emulate_media(media="screen")
+    return problems
+
+
+def phone_problems(page, floors: dict, scheme: str) -> list[str]:
+    """Every figure image of ``page`` at 390 px in the colour scheme it shows (``scheme``,
+    "light" or "dark"), as ``pageload.resize`` and ``pageload.colour_scheme`` have left it;
+    in light, axe besides on the figures' scroll boxes."""
+    assert page.viewport_size == PHONE, f"the page is at {page.viewport_size}, not {PHONE}"
+    problems = measure(page, f"390 px, {scheme}", floors, phone=True)
+    if scheme == "light":
+        problems += axe_in_boxes(page)
     return problems

@@ -15,11 +15,14 @@ readers meets it: on a desktop, on a phone in dark, in print.
   1280 px (``reader_checks.desktop_problems``: axe, tab stops, solution toggles, weight), so
   that every axe rule sees what a reader sees who opens them all (axe leaves folded content
   out as hidden);
-- switches to the dark colour scheme and resizes to 390 px, as a phone shows the page, and
-  runs the reader checks there (``reader_checks.phone_problems``), the opened solutions
-  included;
-- measures every figure at 390 px in dark and light, at 1280 and 1600 px and printed
-  (``figure_checks.figure_problems``).
+- measures every figure at 1280 and 1600 px and printed
+  (``figure_checks.desktop_and_print_problems``);
+- resizes to 390 px, as a phone shows the page, measures every figure there in light
+  (``figure_checks.phone_problems``), switches to the dark colour scheme and runs the reader
+  checks there (``reader_checks.phone_problems``), the opened solutions included, and measures
+  every figure again in dark. (In this order the page is laid out anew six times: for print
+  and back, at 1600 px, at the printed width, at 390 px, in dark; on a long chapter each
+  costs up to half a second.)
 
 Every problem on the page is reported, not only the first. Over the whole site: every internal
 link resolves, anchors included.
@@ -183,11 +186,16 @@ def test_page(path, site_url, reader):
         # every axe rule then sees the solutions and folded cells too (folded, axe skips them
         # as hidden); the folded page's own markup is test_reader's page-chrome check
         problems += reader_checks.desktop_problems(page, path)
-        colour_scheme(page, "dark")
+        figures, floors = "<img" in html, {}
+        if figures:  # at 1280 px still, then 1600 px and printed
+            problems += figure_checks.desktop_and_print_problems(page, floors)
         resize(page, PHONE)
+        if figures:
+            problems += figure_checks.phone_problems(page, floors, "light")
+        colour_scheme(page, "dark")
         problems += reader_checks.phone_problems(page)
-        if "<img" in html:
-            problems += figure_checks.figure_problems(page)
+        if figures:
+            problems += figure_checks.phone_problems(page, floors, "dark")
     finally:
         visit.close()
     problems += visit_problems(visit)
