@@ -18,10 +18,12 @@ import argparse
 import functools
 import http.server
 import os
+import re
 import shutil
 import sys
 import tempfile
 import threading
+from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import urljoin, urlsplit
 
@@ -51,8 +53,59 @@ def text_width_px() -> float:
     return (PAPER["width_mm"] - MARGIN_MM["left"] - MARGIN_MM["right"]) / 25.4 * 96
 
 
-CHAPTER_LINKS = """() => [...document.querySelectorAll('nav.bd-docs-nav a.reference.internal')]
-  .map(a => ({href: a.href, title: a.textContent.replace(/\\s+/g, ' ').trim()}))"""
+# index.html only forwards the reader to the first chapter
+FORWARD = re.compile(r'<meta http-equiv="Refresh" content="\d+; url=([^"]+)"', re.I)
+
+
+class _Nav(HTMLParser):
+    """The chapter links of the primary sidebar (``nav.bd-docs-nav``), in order."""
+
+    def __init__(self):
+        super().__init__()
+        self.depth = 0
+        self.in_link = False
+        self.links: list[list[str]] = []  # [href, title]
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "nav" and "bd-docs-nav" in (attrs.get("class") or ""):
+            self.depth = 1
+        elif self.depth and tag == "nav":
+            self.depth += 1
+        if self.depth and tag == "a" and "reference" in (attrs.get("class") or ""):
+            self.in_link = True
+            self.links.append([attrs.get("href") or "", ""])
+
+    def handle_endtag(self, tag):
+        if self.depth and tag == "nav":
+            self.depth -= 1
+        if tag == "a":
+            self.in_link = False
+
+    def handle_data(self, data):
+        if self.in_link:
+            self.links[-1][1] += data
+
+
+def chapters(site: Path) -> dict[str, str]:
+    """The book's chapters, in the order of its navigation (the primary sidebar of the page
+    ``index.html`` forwards to): {page's path in ``site``: title}; none while the site is not
+    built."""
+    index = site / "index.html"
+    if not index.exists():
+        return {}
+    forward = FORWARD.search(index.read_text(encoding="utf-8"))
+    first = (site / forward.group(1)).resolve() if forward else index
+    nav = _Nav()
+    nav.feed(first.read_text(encoding="utf-8"))
+    found = {}
+    for href, title in nav.links:
+        if title.strip():
+            target = href.split("#")[0]  # (the first page's own link is "#")
+            page = (first.parent / target).resolve() if target else first
+            found[page.relative_to(site.resolve()).as_posix()] = " ".join(title.split())
+    return found
+
 
 PREPARE = """() => {
   document.querySelectorAll('details').forEach(d => { d.open = true; });
@@ -147,49 +200,63 @@ def print_book(site: Path, out: Path, *, printed: Path | None = None) -> list[st
     ``chapter_pdf`` says); a chapter found there, newer than every file of the site, is joined
     as it is rather than printed again. Without it every chapter is printed.
     """
-    from playwright.sync_api import sync_playwright
     from pypdf import PdfReader, PdfWriter
 
     if not (site / "index.html").exists():
         sys.exit(f"{site} holds no built site: run `make site-build` first")
+    listed = chapters(site)
+    if not listed:
+        sys.exit("the site's navigation lists no chapters")
     built = _newest_file(site)
+    writer, titles = PdfWriter(), []
+    with tempfile.TemporaryDirectory() as tmp:
+        pdfs = {page: chapter_pdf(printed or Path(tmp), page) for page in listed}
+        missing = [
+            page
+            for page, pdf in pdfs.items()
+            if printed is None or not pdf.exists() or pdf.stat().st_mtime <= built
+        ]
+        if missing:  # (the site checks print every chapter: then no browser is needed here)
+            _print_chapters(site, {page: pdfs[page] for page in missing})
+        for page, title in listed.items():
+            start = len(writer.pages)
+            writer.append(PdfReader(str(pdfs[page])))
+            writer.add_outline_item(title=title, page_number=start)
+            titles.append(title)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        writer.add_metadata({"/Title": titles[0]})
+        with out.open("wb") as f:
+            writer.write(f)
+    return titles
+
+
+def _print_chapters(site: Path, pdfs: dict[str, Path]) -> None:
+    """Print the chapters whose pages (paths in ``site``) are the keys of ``pdfs`` into its
+    values, from ``site`` served on loopback."""
+    from playwright.sync_api import sync_playwright
+
     server = http.server.ThreadingHTTPServer(
         ("127.0.0.1", 0), functools.partial(QuietHandler, directory=str(site))
     )
     threading.Thread(target=server.serve_forever, daemon=True).start()
     base = f"http://127.0.0.1:{server.server_address[1]}/"
     origin = urlsplit(base).netloc
-    writer, titles = PdfWriter(), []
-    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=chromium(), args=CHROMIUM_ARGS)
-        page = browser.new_page(viewport=VIEWPORT)
-        page.route(
-            "**/*",
-            lambda r: r.continue_() if urlsplit(r.request.url).netloc == origin else r.abort(),
-        )
-        page.goto(urljoin(base, "index.html"), wait_until="load")  # forwards to the first page
-        page.wait_for_selector("nav.bd-docs-nav", state="attached")
-        chapters = page.evaluate(CHAPTER_LINKS)
-        if not chapters:
-            sys.exit("the site's navigation lists no chapters")
-        for chapter in chapters:
-            pdf = chapter_pdf(printed or Path(tmp), chapter["href"])
-            if printed is None or not pdf.exists() or pdf.stat().st_mtime <= built:
-                page.goto(chapter["href"], wait_until="load")
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=chromium(), args=CHROMIUM_ARGS)
+            page = browser.new_page(viewport=VIEWPORT)
+            page.route(
+                "**/*",
+                lambda r: r.continue_() if urlsplit(r.request.url).netloc == origin else r.abort(),
+            )
+            for chapter, pdf in pdfs.items():
+                page.goto(urljoin(base, chapter), wait_until="load")
                 wait_until_printable(page)
                 print_chapter(page, pdf)
-            start = len(writer.pages)
-            writer.append(PdfReader(str(pdf)))
-            writer.add_outline_item(title=chapter["title"], page_number=start)
-            titles.append(chapter["title"])
-        browser.close()
-    server.shutdown()
-    server.server_close()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    writer.add_metadata({"/Title": titles[0] if titles else "book"})
-    with out.open("wb") as f:
-        writer.write(f)
-    return titles
+            browser.close()
+    finally:
+        server.shutdown()
+        server.server_close()
 
 
 def main(argv=None) -> None:

@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from html.parser import HTMLParser
 
-from sitepages import ROOT, SITE
+from sitepages import ROOT, SITE, print_book
 
 PDF = ROOT / "_build" / "pdf" / "advanced-graphics-worked.pdf"
 PRINTED = ROOT / "_build" / "pdf" / "chapters"  # one PDF per chapter, as the site checks print them
@@ -19,51 +18,10 @@ PRINTED = ROOT / "_build" / "pdf" / "chapters"  # one PDF per chapter, as the si
 CONTROLS = ("Show code cell source", "Hide code cell source", "Once Loop Reflect")
 
 
-class _Nav(HTMLParser):
-    """The chapter links of the primary sidebar (``nav.bd-docs-nav``), in order."""
-
-    def __init__(self):
-        super().__init__()
-        self.depth = 0
-        self.in_link = False
-        self.links: list[list[str]] = []  # [href, title]
-
-    def handle_starttag(self, tag, attrs):
-        attrs = dict(attrs)
-        if tag == "nav" and "bd-docs-nav" in (attrs.get("class") or ""):
-            self.depth = 1
-        elif self.depth and tag == "nav":
-            self.depth += 1
-        if self.depth and tag == "a" and "reference" in (attrs.get("class") or ""):
-            self.in_link = True
-            self.links.append([attrs.get("href") or "", ""])
-
-    def handle_endtag(self, tag):
-        if self.depth and tag == "nav":
-            self.depth -= 1
-        if tag == "a":
-            self.in_link = False
-
-    def handle_data(self, data):
-        if self.in_link:
-            self.links[-1][1] += data
-
-
 def chapters() -> dict[str, str]:
     """The book's chapters, in the order of its navigation: {page's path in the site: title}
-    (none while the site is not built)."""
-    first = SITE / "chapters" / "intro.html"  # (its own link is "#")
-    if not first.exists():
-        return {}
-    nav = _Nav()
-    nav.feed(first.read_text(encoding="utf-8"))
-    found = {}
-    for href, title in nav.links:
-        if title.strip():
-            target = href.split("#")[0]
-            page = (first.parent / target).resolve() if target else first
-            found[str(page.relative_to(SITE))] = " ".join(title.split())
-    return found
+    (none while the site is not built): ``print_book.chapters``, which ``make pdf`` prints."""
+    return print_book.chapters(SITE)
 
 
 def normal(text: str) -> str:
