@@ -21,6 +21,10 @@ UV     := uv==0.13.15
 # Everything below runs the .venv's tools. (No MPLBACKEND here: kernels must keep their inline backend.)
 export PATH := $(BIN):$(PATH)
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# Python caches the bytecode of what it imports (__pycache__), also where the shell says not to
+# (PYTHONDONTWRITEBYTECODE, set on some machines): else every test process and kernel compiles
+# sympy, scipy, matplotlib, ... again from their sources.
+export PYTHONDONTWRITEBYTECODE :=
 
 # Kernels that execute the book show a failing cell's error in one line (.ipython/); make lab
 # keeps IPython's usual tracebacks.
@@ -64,9 +68,9 @@ $(STAMP): requirements.txt pyproject.toml
 	  echo "  but the pins in requirements.txt are for CPython $(SUPPORTED_PYTHON). Run: make distclean setup PYTHON=python$(SUPPORTED_PYTHON)"; exit 1; }
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV) || { echo "make setup: '$(PYTHON) -m venv' failed (on Debian: apt-get install python3-venv)"; exit 1; }
 	$(PY) -m pip install --quiet --quiet "$(UV)"
-	@# --compile-bytecode: compiled once here, in parallel, rather than by every test process
-	@# that first imports sympy, matplotlib, ... (side by side, each compiling the same files)
-	$(BIN)/uv pip install --quiet --python $(PY) --compile-bytecode -r requirements.txt
+	@# (no --compile-bytecode: what is imported is compiled when first imported, a third of
+	@# the environment's files; compiling all of them here took longer than that saved)
+	$(BIN)/uv pip install --quiet --python $(PY) -r requirements.txt
 	$(BIN)/uv pip install --quiet --python $(PY) --no-deps --editable .
 	@$(PY) -c "import advgraphics; print('advgraphics', advgraphics.__version__, 'installed in', '$(VENV)')"
 	@# the executing kernels' IPython profile, made once here rather than by kernels racing
@@ -92,9 +96,11 @@ test: setup lint unit nbval side-by-side site  ## everything CI checks
 	@echo "make test: all checks passed"
 
 # These four leave a core idle on their own (one Sphinx process each; a browser waiting on
-# JupyterLab; downloads), and none reads what another writes: make test runs them side by side,
-# each one's output shown whole when it ends (tools/side_by_side.sh).
-SIDE_BY_SIDE := site-build published live env
+# JupyterLab; downloads): make test runs them side by side, each one's output shown whole when
+# it ends (tools/side_by_side.sh). published starts from the environment site-build leaves
+# (tests/test_published_build.py), so it runs after it, in the same place; live and env read
+# nothing either writes.
+SIDE_BY_SIDE := site-build+published live env
 side-by-side: setup
 	@MAKE="$(MAKE)" tools/side_by_side.sh $(SIDE_BY_SIDE)
 
