@@ -92,15 +92,16 @@ book: setup _build/.library-stamp  ## build the whole site into _build/html
 # re-executed every notebook and compared each output with them, so a second execution in the
 # build would prove nothing more (make book and make site-build alone execute as _config.yml says).
 test: export ADVG_NB_EXECUTION := off
-test: setup lint unit nbval side-by-side site  ## everything CI checks
+test: setup lint unit nbval side-by-side  ## everything CI checks
 	@echo "make test: all checks passed"
 
-# These four leave a core idle on their own (one Sphinx process each; a browser waiting on
-# JupyterLab; downloads): make test runs them side by side, each one's output shown whole when
-# it ends (tools/side_by_side.sh). published starts from the environment site-build leaves
-# (tests/test_published_build.py), so it runs after it, in the same place; live and env read
-# nothing either writes.
-SIDE_BY_SIDE := site-build+published live env
+# The last checks run side by side, each one's output shown whole when it ends
+# (tools/side_by_side.sh): the builds are one Sphinx process each, live is a browser waiting on
+# JupyterLab, env waits on downloads, so each alone would leave a core idle. published starts
+# from the environment site-build leaves (tests/test_published_build.py), and site checks the
+# pages it built, so those three run one after the other, the site checks starting while live
+# and env still run; live and env read nothing the others write.
+SIDE_BY_SIDE := site-build+published+site live env
 side-by-side: setup
 	@MAKE="$(MAKE)" tools/side_by_side.sh $(SIDE_BY_SIDE)
 
