@@ -54,7 +54,7 @@ LIVE_TESTS := tests/live
 ENV_TESTS := tests/test_binder.py tests/test_colab.py
 PUBLISH_TESTS := tests/test_published_build.py
 
-.PHONY: help setup book test lint unit nbval side-by-side site-build published site live env lab execute bench clean distclean
+.PHONY: help setup book test lint unit nbval side-by-side built-checks site-build published site live env lab execute bench clean distclean
 
 help:  ## list the commands
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/:.*## /\t/' | expand -t 14
@@ -97,13 +97,16 @@ test: setup lint unit nbval side-by-side  ## everything CI checks
 
 # The last checks run side by side, each one's output shown whole when it ends
 # (tools/side_by_side.sh): the builds are one Sphinx process each, live is a browser waiting on
-# JupyterLab, env waits on downloads, so each alone would leave a core idle. published starts
-# from the environment site-build leaves (tests/test_published_build.py), and site checks the
-# pages it built, so those three run one after the other, the site checks starting while live
-# and env still run; live and env read nothing the others write.
-SIDE_BY_SIDE := site-build+published+site live env
+# JupyterLab, env waits on downloads, so each alone would leave a core idle. site checks the
+# pages site-build has built and published starts from the environment it leaves
+# (tests/test_published_build.py), so those two run after it, side by side (built-checks),
+# while live and env, which read nothing the others write, may still run.
+SIDE_BY_SIDE := site-build+built-checks live env
 side-by-side: setup
 	@MAKE="$(MAKE)" tools/side_by_side.sh $(SIDE_BY_SIDE)
+
+built-checks: setup
+	@MAKE="$(MAKE)" tools/side_by_side.sh site published
 
 lint: setup  ## ruff: lint and format check (library, tests, notebooks)
 	$(BIN)/ruff check .
