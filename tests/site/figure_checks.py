@@ -1,6 +1,6 @@
 """Figures that read on a phone, on a desktop and on paper (issue 10, item 19): the checks
-``test_site.test_page`` makes of every page with figures, after the reader checks
-(``figure_problems``).
+``test_site.test_page`` makes of every page with figures, beside the reader checks at each
+width (``desktop_and_print_problems``, ``phone_problems``).
 
 The rule is the figure style's (``advgraphics.plotting``): no figure text under
 ``MIN_TEXT_PT`` (9 pt) as the page shows it. plotting checks every figure's text as the figure
