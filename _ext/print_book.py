@@ -53,7 +53,7 @@ def text_width_px() -> float:
     return (PAPER["width_mm"] - MARGIN_MM["left"] - MARGIN_MM["right"]) / 25.4 * 96
 
 
-# index.html only forwards the reader to the first chapter
+# A page that only forwards the reader (index.html, to the first chapter): the address
 FORWARD = re.compile(r'<meta http-equiv="Refresh" content="\d+; url=([^"]+)"', re.I)
 
 

@@ -47,7 +47,6 @@ pytestmark = pytest.mark.site
 
 PAGES = site_pages()
 CHAPTERS = chapters()
-REDIRECT = re.compile(r'<meta http-equiv="Refresh" content="\d+; url=([^"]+)"', re.I)
 
 # Console messages that are harmless and expected, each with the reason.
 HARMLESS_CONSOLE = [
@@ -158,7 +157,7 @@ def reader(browser):
 @pytest.mark.parametrize("path", LARGEST_FIRST, ids=[page_id(p) for p in LARGEST_FIRST])
 def test_page(path, site_url, reader):
     html = path.read_text(encoding="utf-8")
-    redirect = REDIRECT.search(html)
+    redirect = print_book.FORWARD.search(html)
     if redirect:
         # index.html only forwards the reader to the first chapter, which has its own test
         target = (path.parent / redirect.group(1)).resolve()
